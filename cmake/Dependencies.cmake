@@ -1,0 +1,30 @@
+# Every third-party library, found once here. scripts/install-deps.sh installs the Debian packages.
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(octomap REQUIRED CONFIG)
+find_package(fcl REQUIRED CONFIG)
+find_package(NLopt REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Never OpenGL::GL / libGL before OSMesa: glvnd would take every gl call and render black.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# OctoMap's config exports plain variables and non-namespaced targets; wrap them so that its
+# headers are SYSTEM includes for everyone who links uavplan::octomap.
+add_library(uavplan_octomap INTERFACE)
+target_include_directories(uavplan_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(uavplan_octomap INTERFACE ${OCTOMAP_LIBRARIES})
+add_library(uavplan::octomap ALIAS uavplan_octomap)
+
+if(UAVPLAN_BENCH)
+  find_package(benchmark REQUIRED)
+  find_package(ompl CONFIG QUIET)
+  if(ompl_FOUND OR OMPL_FOUND)
+    add_library(uavplan_ompl INTERFACE)
+    target_include_directories(uavplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(uavplan_ompl INTERFACE ${OMPL_LIBRARIES})
+    add_library(uavplan::ompl ALIAS uavplan_ompl)
+  endif()
+endif()

@@ -1,0 +1,100 @@
+// mission — the mission as typed values (SPEC "Mission file"), with every optional field's
+// default, and the strict reader that turns a JSON file into one or into a precise error.
+//
+// The value types here are what every layer above the leaves consumes; the JSON reading
+// (nlohmann-json, private) lives in mission_io.cpp. Defaults and their sources in the paper are
+// listed in README.md ("Mission file defaults").
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "channel/channel.hpp"
+#include "geometry/grid.hpp"
+#include "geometry/shapes.hpp"
+
+namespace uavplan::mission {
+
+/// UAV energy and motion parameters (SPEC mission `uav`).
+struct UavParams {
+  double speed_mps{800.0 / 60.0};  ///< paper §II: 800 m/min
+  double endurance_s{600.0};       ///< paper §II: 10 min of flight on a full battery
+  double min_battery{0.0};         ///< paper eq. 4: e ≥ e_min
+  double climb_s_per_m{0.05};      ///< extra energy (seconds of flight) per metre climbed
+  double safety_radius_m{2.0};     ///< clearance to obstacles
+  double recharge_s{0.0};          ///< paper: recharge time ignored
+};
+
+/// Coarse-layer reward table (paper §IV / Algorithm 1).
+struct CoarseRewards {
+  double power_station{1.0};
+  double regular{-0.1};
+  double destination{1000.0};
+  double no_fly{-30.0};
+};
+
+enum class CoarseMethod { paper, energy, exact };
+enum class FineMethod { q, exact };
+const char* to_string(CoarseMethod m);
+const char* to_string(FineMethod m);
+std::optional<CoarseMethod> coarse_method_from_string(const std::string& s);
+std::optional<FineMethod> fine_method_from_string(const std::string& s);
+
+/// SPEC mission `coarse`: method and the paper's learning parameters.
+struct CoarseConfig {
+  CoarseMethod method{CoarseMethod::energy};
+  std::int64_t episodes{100000};  ///< paper: N = 100 000
+  double gamma{0.9};              ///< paper: γ = 0.9
+  double alpha{0.1};              ///< paper: α = 0.1 (decayed per (s, a))
+  CoarseRewards rewards;
+};
+
+/// SPEC mission `fine`.
+struct FineConfig {
+  FineMethod method{FineMethod::q};
+};
+
+/// A whole mission, validated: every cell inside the grid, sizes bounded, values finite.
+struct Mission {
+  std::string name{"mission"};
+  std::uint64_t seed{1};
+  geometry::GridSpec grid;
+  UavParams uav;
+  geometry::MacroCell start{1, 1};
+  geometry::MacroCell destination{14, 14};
+  std::vector<geometry::MacroCell> power_stations;  ///< as listed; the start is one implicitly
+  std::vector<geometry::MacroCell> no_fly_cells;
+  std::vector<geometry::NoFlyZone> no_fly_zones;
+  std::vector<geometry::Box> obstacles;
+  std::optional<std::filesystem::path> octomap_path;  ///< resolved against the mission's folder
+  channel::RadioParams radio;
+  std::vector<channel::BaseStation> base_stations;
+  CoarseConfig coarse;
+  FineConfig fine;
+  std::filesystem::path source;  ///< the file it was read from (empty when built in code)
+
+  /// True when the cell is the start or listed as a power station.
+  bool is_power_station(const geometry::MacroCell& c) const;
+  /// True when the cell is listed in no_fly_cells.
+  bool is_no_fly_cell(const geometry::MacroCell& c) const;
+};
+
+/// A rejected input: which file, which field (RFC 6901 JSON pointer, "" for the whole document)
+/// and what was expected. what() is the one line the CLI prints:
+/// `m.json: /base_stations/3/tx_power_dbm: expected a number in [-30, 60] dBm, got "abc"`.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string pointer, std::string message);
+  const std::string& file() const { return file_; }
+  const std::string& pointer() const { return pointer_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_, pointer_, message_;
+};
+
+}  // namespace uavplan::mission

@@ -1,0 +1,60 @@
+// plan — the plan as typed values (SPEC "Plan file"): the coarse route with its battery estimate
+// and recharge stops, the policy map, the fine 3D trajectory and the summary. JSON I/O and the
+// independent verifier sit beside it in this folder; neither can see the planner.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/grid.hpp"
+
+namespace uavplan::plan {
+
+/// One macro cell of the coarse route: battery on arrival (before any recharge there).
+struct RouteStep {
+  geometry::MacroCell cell;
+  double battery{1.0};
+  bool recharge{false};
+};
+
+/// SPEC waypoint events.
+enum class WaypointEvent { none, takeoff, recharge, land };
+const char* to_string(WaypointEvent e);  ///< "" for none
+
+/// One waypoint of the trajectory; t_s and battery on arrival (before any recharge there).
+struct Waypoint {
+  double t_s{0.0};
+  Eigen::Vector3d position_m{0.0, 0.0, 0.0};
+  double battery{1.0};
+  WaypointEvent event{WaypointEvent::none};
+};
+
+/// SPEC `summary`.
+struct PlanSummary {
+  double time_s{0.0};
+  double distance_m{0.0};
+  double energy{0.0};  ///< total energy drawn, in full batteries
+  double min_battery{1.0};
+  int recharges{0};
+  int coarse_steps{0};  ///< macro moves on the route
+};
+
+/// A whole plan. coarse_only plans carry no trajectory (SPEC `--coarse-only`).
+struct Plan {
+  std::string mission;
+  bool feasible{false};
+  std::string reason;  ///< set when !feasible: a sentence naming what blocks the mission
+  std::string coarse_method{"energy"};
+  std::string fine_method{"q"};
+  std::uint64_t seed{1};
+  bool coarse_only{false};
+  std::vector<RouteStep> route;
+  std::vector<std::string> policy;  ///< one string per row: U D L R, X no-fly, * destination
+  std::vector<Waypoint> trajectory;
+  PlanSummary summary;
+};
+
+}  // namespace uavplan::plan

@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# uavplan_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
+# One GoogleTest executable; every TEST becomes its own ctest entry. Label `slow` marks
+# statistical studies that the sanitizer job skips (ctest -LE slow).
+function(uavplan_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock uavplan::warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             UAVPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(props "")
+  if(T_LABELS)
+    set(props PROPERTIES LABELS "${T_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${props})
+endfunction()
+
+foreach(layer IN LISTS UAVPLAN_LAYERS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
