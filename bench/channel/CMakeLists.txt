@@ -1,0 +1,1 @@
+uavplan_add_bench(bench_channel_coverage SOURCES coverage_bench.cpp LIBS uavplan::channel)
