@@ -1,0 +1,1 @@
+uavplan_add_test(test_geometry SOURCES grid_test.cpp world_test.cpp LIBS uavplan::geometry)
