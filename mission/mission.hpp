@@ -2,8 +2,8 @@
 // default, and the strict reader that turns a JSON file into one or into a precise error.
 //
 // The value types here are what every layer above the leaves consumes; the JSON reading
-// (nlohmann-json, private) lives in mission_io.cpp. Defaults and their sources in the paper are
-// listed in README.md ("Mission file defaults").
+// (nlohmann-json, private) lives in mission_io.cpp (API: mission_io.hpp). Defaults and their
+// sources in the paper are listed in docs/mission.md ("Defaults"), linked from README.md.
 #pragma once
 
 #include <cstdint>

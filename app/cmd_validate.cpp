@@ -1,0 +1,176 @@
+// `uavplan validate MISSION.json`: the strict read (mission::read_mission) plus a short summary a
+// user can check against what they meant: grid and area, stations, battery range in macro moves
+// (SPEC --coarse-only accounting) and radio coverage per altitude (paper eq. 1 and the SNR test).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "channel/channel.hpp"
+#include "geometry/grid.hpp"
+#include "mission/mission_io.hpp"
+
+namespace uavplan::app {
+namespace {
+
+std::string num(double v, int decimals) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(decimals) << v;
+  return s.str();
+}
+
+/// Shortest round-trip-ish text for a parameter ("13.3333", "800", "2e+09" → "2000000000").
+std::string val(double v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+std::string cell(const geometry::MacroCell& c) {
+  std::string s("[");
+  s += std::to_string(c.row);
+  s += ", ";
+  s += std::to_string(c.col);
+  s += "]";
+  return s;
+}
+
+std::string radius_text(const std::optional<double>& lo, const std::optional<double>& hi,
+                        int count, int out_of_reach) {
+  if (count == 0) return "-";
+  std::string s;
+  if (!lo) {
+    s = "none";
+  } else if (std::abs(*hi - *lo) < 0.5) {
+    s = num(*lo, 0) + " m";
+  } else {
+    s = num(*lo, 0) + "-" + num(*hi, 0) + " m";
+  }
+  if (out_of_reach > 0 && lo) s += " (" + std::to_string(out_of_reach) + " none)";
+  return s;
+}
+
+void widen(std::optional<double>& lo, std::optional<double>& hi, double r) {
+  lo = lo ? std::min(*lo, r) : r;
+  hi = hi ? std::max(*hi, r) : r;
+}
+
+}  // namespace
+
+CoverageSummary summarize_coverage(const mission::Mission& m) {
+  const auto& g = m.grid;
+  CoverageSummary summary;
+  const channel::CoverageField field(m.base_stations, m.radio);
+
+  // Sample lattice: every fine-cell centre when samples × stations ≤ budget, else every k-th.
+  constexpr double kWorkBudget = 2e7;
+  const long long nx_all = static_cast<long long>(g.cols) * g.fine_cols;
+  const long long ny_all = static_cast<long long>(g.rows) * g.fine_rows;
+  const double per_axis = std::sqrt(
+      kWorkBudget / static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()) *
+                                        std::max<std::size_t>(1, g.altitudes_m.size())));
+  const auto cap = std::max(16LL, static_cast<long long>(per_axis));
+  const long long step_x = (nx_all + cap - 1) / cap;
+  const long long step_y = (ny_all + cap - 1) / cap;
+  summary.samples_x = (nx_all + step_x - 1) / step_x;
+  summary.samples_y = (ny_all + step_y - 1) / step_y;
+  summary.subsampled = step_x > 1 || step_y > 1;
+  const double dx = g.fine_cell_x_m();
+  const double dy = g.fine_cell_y_m();
+
+  for (const double h : g.altitudes_m) {
+    AltitudeCoverage a;
+    a.altitude_m = h;
+    for (const auto& s : m.base_stations) {
+      const auto r = channel::coverage_radius_m(s, h, m.radio);
+      const bool ground = s.type == channel::StationType::ground;
+      if (r) {
+        widen(ground ? a.ground_min_m : a.aerial_min_m, ground ? a.ground_max_m : a.aerial_max_m, *r);
+      } else {
+        ++(ground ? a.ground_out_of_reach : a.aerial_out_of_reach);
+      }
+    }
+    long long covered = 0;
+    for (long long iy = 0; iy < summary.samples_y; ++iy) {
+      const long long fy = std::min(ny_all - 1, iy * step_y + step_y / 2);
+      for (long long ix = 0; ix < summary.samples_x; ++ix) {
+        const long long fx = std::min(nx_all - 1, ix * step_x + step_x / 2);
+        const Eigen::Vector3d p((static_cast<double>(fx) + 0.5) * dx,
+                                (static_cast<double>(fy) + 0.5) * dy, h);
+        covered += field.covered(p) ? 1 : 0;
+      }
+    }
+    a.covered_fraction = static_cast<double>(covered) /
+                         static_cast<double>(summary.samples_x * summary.samples_y);
+    summary.levels.push_back(a);
+  }
+  return summary;
+}
+
+int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream& /*err*/) {
+  const mission::Mission m = mission::read_mission(options.mission);
+  const auto& g = m.grid;
+  const auto& u = m.uav;
+
+  int ground = 0;
+  int aerial = 0;
+  for (const auto& s : m.base_stations) ++(s.type == channel::StationType::ground ? ground : aerial);
+  const bool start_listed = std::find(m.power_stations.begin(), m.power_stations.end(), m.start) !=
+                            m.power_stations.end();
+
+  std::ostringstream o;
+  o << options.mission.string() << ": valid mission \"" << m.name << "\" (seed " << m.seed << ")\n";
+  o << "grid        " << g.rows << " x " << g.cols << " macro cells of " << val(g.cell_m)
+    << " m = " << val(g.width_m() / 1000.0) << " x " << val(g.height_m() / 1000.0) << " km ("
+    << val(g.width_m() * g.height_m() / 1e6) << " km^2)\n";
+  o << "fine grid   " << g.fine_rows << " x " << g.fine_cols << " cells of "
+    << val(g.fine_cell_x_m()) << " x " << val(g.fine_cell_y_m()) << " m per macro cell, "
+    << g.levels() << " altitudes (";
+  for (std::size_t k = 0; k < g.altitudes_m.size(); ++k) o << (k ? ", " : "") << val(g.altitudes_m[k]);
+  o << " m)\n";
+  o << "route       start " << cell(m.start) << ", destination " << cell(m.destination) << "\n";
+  o << "objects     " << m.power_stations.size() << " power stations"
+    << (start_listed ? " (start included)" : " (+ the start)") << ", " << m.no_fly_cells.size()
+    << " no-fly cells, " << m.no_fly_zones.size() << " no-fly zones, " << m.obstacles.size()
+    << " obstacles, " << m.base_stations.size() << " base stations (" << ground << " ground, "
+    << aerial << " aerial)\n";
+  o << "octomap     " << (m.octomap_path ? m.octomap_path->string() : std::string("none")) << "\n";
+
+  const int moves = mission::battery_range_moves(m);
+  o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery)
+    << ") x " << val(u.speed_mps) << " m/s x " << val(u.endurance_s) << " s / " << val(g.cell_m)
+    << " m = " << num(mission::battery_range_cells(m), 6)
+    << " cells (SPEC: 800/60 m/s gives 10, 13.333 m/s gives 9)\n";
+  o << "radio       carrier " << val(m.radio.carrier_hz / 1e9) << " GHz, noise "
+    << val(m.radio.noise_dbm) << " dBm, min SNR " << val(m.radio.min_snr_db) << " dB, min SINR "
+    << (m.radio.min_sinr_db ? val(*m.radio.min_sinr_db) + " dB" : std::string("none")) << "\n";
+  o << "planning    coarse " << mission::to_string(m.coarse.method) << " (" << m.coarse.episodes
+    << " episodes, gamma " << val(m.coarse.gamma) << ", alpha " << val(m.coarse.alpha)
+    << "), fine " << mission::to_string(m.fine.method) << "\n";
+
+  if (m.base_stations.empty()) {
+    o << "coverage    no base stations: coverage is no constraint (SPEC)\n";
+  } else {
+    const CoverageSummary cs = summarize_coverage(m);
+    o << "coverage    altitude  ground radius (eq. 1)  aerial radius (eq. 1)  covered area\n";
+    for (const auto& a : cs.levels) {
+      std::ostringstream line;
+      line << "            " << std::left << std::setw(10) << (val(a.altitude_m) + " m")
+           << std::setw(23) << radius_text(a.ground_min_m, a.ground_max_m, ground, a.ground_out_of_reach)
+           << std::setw(23) << radius_text(a.aerial_min_m, a.aerial_max_m, aerial, a.aerial_out_of_reach)
+           << num(100.0 * a.covered_fraction, 1) << " %";
+      o << line.str() << "\n";
+    }
+    o << "            (covered area sampled at " << cs.samples_x << " x " << cs.samples_y
+      << (cs.subsampled ? " regularly spaced fine-cell centres" : " fine-cell centres")
+      << " per altitude; none = disc empty at that altitude)\n";
+  }
+  out << o.str();
+  return kExitOk;
+}
+
+}  // namespace uavplan::app

@@ -1,0 +1,19 @@
+# libFuzzer targets (configure with -DUAVPLAN_FUZZ=ON and CXX=clang++; scripts/fuzz-smoke.sh does).
+# The fuzzer is built from the mission sources directly so that the reader itself carries the
+# fuzzer's coverage instrumentation and ASan/UBSan, whatever the rest of the tree is built with.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "UAVPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
+
+set(UAVPLAN_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                       -fno-omit-frame-pointer -g)
+
+add_executable(fuzz_mission_reader fuzz_mission_reader.cpp
+               ${PROJECT_SOURCE_DIR}/mission/mission.cpp ${PROJECT_SOURCE_DIR}/mission/mission_io.cpp)
+target_include_directories(fuzz_mission_reader PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+target_link_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+# channel/geometry value types are header-only for what the reader uses except to_string etc.:
+# link their libraries (uninstrumented is fine: the reader does not call into them).
+target_link_libraries(fuzz_mission_reader PRIVATE uavplan::channel uavplan::geometry
+                      nlohmann_json::nlohmann_json uavplan::warnings)

@@ -1,0 +1,50 @@
+// mission/mission_io — the strict reader of SPEC's mission JSON: text in, a validated Mission or a
+// one-line mission::InputError out (`FILE: /json/pointer: expected ..., got ...`).
+//
+// Every field of SPEC "Mission file" is typed and range-checked; missing optional fields take the
+// defaults of mission.hpp (docs/mission.md lists them with their sources in the paper). Unknown
+// and duplicate keys are errors (the nearest known name is suggested), sizes are bounded before
+// anything is allocated, cells must lie inside the grid, and a named `octomap` file must exist
+// (relative paths are resolved against the mission file's folder). nlohmann-json is private to
+// mission_io.cpp.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+
+#include "mission/mission.hpp"
+
+namespace uavplan::mission {
+
+/// Size limits the reader enforces (a 10^6 × 10^6 grid is refused with a message, never allocated).
+struct MissionLimits {
+  static constexpr int max_rows = 2000;          ///< macro rows and columns each
+  static constexpr int max_fine = 200;           ///< fine rows and columns each
+  static constexpr int max_altitudes = 32;       ///< fine altitude levels
+  static constexpr std::uint64_t max_voxels = 1'000'000'000;  ///< rows·cols·fine.rows·fine.cols·levels
+  static constexpr std::size_t max_zones = 10'000;
+  static constexpr std::size_t max_obstacles = 100'000;
+  static constexpr std::size_t max_base_stations = 1'000;
+  static constexpr std::size_t max_name_bytes = 200;
+  static constexpr std::uintmax_t max_file_bytes = 16u * 1024u * 1024u;  ///< bounds parse memory
+  static constexpr int max_json_depth = 32;      ///< nesting of arrays/objects in the document
+};
+
+/// Reads and validates a mission file. Throws InputError for a missing, unreadable or
+/// non-regular file, for text that is not JSON and for every invalid field.
+Mission read_mission(const std::filesystem::path& file);
+
+/// Parses and validates mission JSON text. `source_name` names the text in error messages and is
+/// the base for relative `octomap` paths (its parent folder). Throws InputError only.
+Mission parse_mission(std::string_view json_text, const std::filesystem::path& source_name);
+
+/// Battery range of the coarse accounting (SPEC `--coarse-only`): whole macro moves on one charge,
+/// floor((1 − min_battery)·speed·endurance / cell_m), with a 1e-9 tolerance so that 800/60 m/s ×
+/// 600 s / 800 m counts 10 moves (SPEC: 13.333 m/s gives 9).
+int battery_range_moves(const Mission& m);
+/// The same range as a real number of cell lengths, (1 − min_battery)·speed·endurance / cell_m.
+double battery_range_cells(const Mission& m);
+
+}  // namespace uavplan::mission

@@ -1,0 +1,3 @@
+uavplan_add_test(test_app_validate
+  SOURCES validate_errors_test.cpp validate_summary_test.cpp
+  LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)
