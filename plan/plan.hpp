@@ -18,11 +18,14 @@ struct RouteStep {
   geometry::MacroCell cell;
   double battery{1.0};
   bool recharge{false};
+  friend bool operator==(const RouteStep&, const RouteStep&) = default;
 };
 
 /// SPEC waypoint events.
 enum class WaypointEvent { none, takeoff, recharge, land };
 const char* to_string(WaypointEvent e);  ///< "" for none
+/// The event of a SPEC name ("takeoff", "recharge", "land"); std::nullopt for anything else.
+std::optional<WaypointEvent> waypoint_event_from_string(const std::string& s);
 
 /// One waypoint of the trajectory; t_s and battery on arrival (before any recharge there).
 struct Waypoint {
@@ -30,6 +33,10 @@ struct Waypoint {
   Eigen::Vector3d position_m{0.0, 0.0, 0.0};
   double battery{1.0};
   WaypointEvent event{WaypointEvent::none};
+  friend bool operator==(const Waypoint& a, const Waypoint& b) {
+    return a.t_s == b.t_s && a.position_m == b.position_m && a.battery == b.battery &&
+           a.event == b.event;
+  }
 };
 
 /// SPEC `summary`.
@@ -40,6 +47,7 @@ struct PlanSummary {
   double min_battery{1.0};
   int recharges{0};
   int coarse_steps{0};  ///< macro moves on the route
+  friend bool operator==(const PlanSummary&, const PlanSummary&) = default;
 };
 
 /// A whole plan. coarse_only plans carry no trajectory (SPEC `--coarse-only`).
@@ -55,6 +63,8 @@ struct Plan {
   std::vector<std::string> policy;  ///< one string per row: U D L R, X no-fly, * destination
   std::vector<Waypoint> trajectory;
   PlanSummary summary;
+  /// Exact equality of every field (doubles with ==, no tolerance): what a JSON round trip keeps.
+  friend bool operator==(const Plan&, const Plan&) = default;
 };
 
 }  // namespace uavplan::plan

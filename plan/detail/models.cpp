@@ -1,0 +1,92 @@
+#include "plan/detail/models.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace uavplan::plan::detail {
+
+double path_loss_db(double distance_m, double carrier_hz) {
+  const double d = std::max(distance_m, 1.0);
+  return 20.0 * std::log10(d) + 20.0 * std::log10(carrier_hz) - 147.55;
+}
+
+Link link_at(std::span<const channel::BaseStation> stations, const channel::RadioParams& radio,
+             const Eigen::Vector3d& p_W, double tol_db) {
+  Link link;
+  if (stations.empty()) return link;
+  // Received power of every station in dBm (SNR = rx − noise); best server by SNR.
+  double best_rx = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    const double rx = stations[i].tx_power_dbm -
+                      path_loss_db((p_W - stations[i].position_m).norm(), radio.carrier_hz);
+    if (rx > best_rx) {
+      best_rx = rx;
+      link.best = static_cast<int>(i);
+    }
+  }
+  link.snr_db = best_rx - radio.noise_dbm;
+  // SINR: signal / (noise + Σ other received powers), all in mW.
+  double interference_mw = 0.0;
+  for (std::size_t i = 0; i < stations.size(); ++i) {
+    if (static_cast<int>(i) == link.best) continue;
+    const double rx = stations[i].tx_power_dbm -
+                      path_loss_db((p_W - stations[i].position_m).norm(), radio.carrier_hz);
+    interference_mw += std::pow(10.0, rx / 10.0);
+  }
+  const double noise_mw = std::pow(10.0, radio.noise_dbm / 10.0);
+  link.sinr_db = best_rx - 10.0 * std::log10(noise_mw + interference_mw);
+  link.covered = link.snr_db >= radio.min_snr_db - tol_db &&
+                 (!radio.min_sinr_db || link.sinr_db >= *radio.min_sinr_db - tol_db);
+  return link;
+}
+
+double box_distance_m(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                      const Eigen::Vector3d& p) {
+  double d2 = 0.0;
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    const double below = lo[k] - p[k];
+    const double above = p[k] - hi[k];
+    const double gap = std::max({below, above, 0.0});
+    d2 += gap * gap;
+  }
+  return std::sqrt(d2);
+}
+
+bool in_zone(const geometry::NoFlyZone& z, const Eigen::Vector3d& p) {
+  if (p.z() < 0.0 || p.z() > z.top_m) return false;
+  const double dx = p.x() - z.center_m.x();
+  const double dy = p.y() - z.center_m.y();
+  return dx * dx + dy * dy <= z.radius_m * z.radius_m;
+}
+
+std::optional<geometry::MacroCell> macro_cell_at(const geometry::GridSpec& g, double x_m,
+                                                 double y_m) {
+  if (!(x_m >= 0.0 && y_m >= 0.0)) return std::nullopt;  // also rejects NaN
+  const double c = std::floor(x_m / g.cell_m);
+  const double r = std::floor(y_m / g.cell_m);
+  if (c >= g.cols || r >= g.rows) return std::nullopt;
+  return geometry::MacroCell{static_cast<int>(r), static_cast<int>(c)};
+}
+
+bool over_pad(const geometry::GridSpec& g, const geometry::MacroCell& m, double x_m, double y_m) {
+  // Along one axis with n fine cells of size s inside [o, o + n·s): the pad is cell n/2 for odd
+  // n, cells n/2 − 1 and n/2 for even n (they meet at the centre o + n·s/2).
+  const auto on_axis = [](double v_m, double origin_m, double cell_m, int n) {
+    const double s = cell_m / n;
+    const double i = std::floor((v_m - origin_m) / s);
+    if (n % 2 == 1) return i == n / 2;
+    return i == n / 2 || i == n / 2 - 1;
+  };
+  return on_axis(x_m, m.col * g.cell_m, g.cell_m, g.fine_cols) &&
+         on_axis(y_m, m.row * g.cell_m, g.cell_m, g.fine_rows);
+}
+
+double segment_energy(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double speed_mps,
+                      double climb_s_per_m, double endurance_s) {
+  const double length_m = (b - a).norm();
+  const double climb_m = std::max(0.0, b.z() - a.z());
+  return (length_m / speed_mps + climb_m * climb_s_per_m) / endurance_s;
+}
+
+}  // namespace uavplan::plan::detail

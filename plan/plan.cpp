@@ -1,0 +1,26 @@
+#include "plan/plan.hpp"
+
+namespace uavplan::plan {
+
+const char* to_string(WaypointEvent e) {
+  switch (e) {
+    case WaypointEvent::none:
+      return "";
+    case WaypointEvent::takeoff:
+      return "takeoff";
+    case WaypointEvent::recharge:
+      return "recharge";
+    case WaypointEvent::land:
+      return "land";
+  }
+  return "";
+}
+
+std::optional<WaypointEvent> waypoint_event_from_string(const std::string& s) {
+  if (s == "takeoff") return WaypointEvent::takeoff;
+  if (s == "recharge") return WaypointEvent::recharge;
+  if (s == "land") return WaypointEvent::land;
+  return std::nullopt;
+}
+
+}  // namespace uavplan::plan

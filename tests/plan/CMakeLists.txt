@@ -1,0 +1,9 @@
+uavplan_add_test(test_plan_io SOURCES plan_io_test.cpp LIBS uavplan::plan)
+# The verifier's tests may link channel/ and geometry/: they are the oracles its own model
+# implementations are cross-checked against (the library itself links neither's functions).
+uavplan_add_test(test_plan_verify SOURCES verify_test.cpp models_test.cpp
+                 LIBS uavplan::plan uavplan::channel uavplan::geometry uavplan::octomap)
+# A 16 km-scale plan (30 km of trajectory, stations, boxes, zones, OctoMap voxels): passes, one
+# tamper is found, and the time verify takes is printed (no wall-clock assert).
+uavplan_add_test(test_plan_verify_scale SOURCES verify_scale_test.cpp
+                 LIBS uavplan::plan uavplan::channel uavplan::octomap LABELS slow)

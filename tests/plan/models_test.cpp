@@ -1,0 +1,145 @@
+// Cross-checks of the verifier's own model implementations (plan/detail/models.hpp) against
+// channel/ and geometry/, on seeded random cases, plus hand-computed values.
+#include "plan/detail/models.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "channel/channel.hpp"
+#include "geometry/grid.hpp"
+#include "geometry/shapes.hpp"
+
+namespace uavplan::plan::detail {
+namespace {
+
+TEST(VerifyModels, PathLossHandValues) {
+  // 20·log10(1000) + 20·log10(2e9) − 147.55 = 60 + 186.0206 − 147.55 = 98.4706 dB.
+  EXPECT_NEAR(path_loss_db(1000.0, 2.0e9), 98.4706, 1e-4);
+  EXPECT_DOUBLE_EQ(path_loss_db(0.2, 2.0e9), path_loss_db(1.0, 2.0e9));  // clamp to 1 m
+}
+
+TEST(VerifyModels, CoverageMatchesChannelBestServer) {
+  std::mt19937_64 rng(20261212);
+  std::uniform_real_distribution<double> xy(0.0, 4000.0), z(0.0, 300.0), power(0.0, 40.0),
+      snr(0.0, 25.0), sinr(-5.0, 10.0);
+  std::uniform_int_distribution<int> count(1, 6), coin(0, 1);
+  int checked = 0, covered = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<channel::BaseStation> stations;
+    const int n = count(rng);
+    for (int i = 0; i < n; ++i) {
+      stations.push_back({std::string("s").append(std::to_string(i)),
+                          coin(rng) ? channel::StationType::ground : channel::StationType::aerial,
+                          {xy(rng), xy(rng), z(rng)},
+                          power(rng)});
+    }
+    channel::RadioParams radio;
+    radio.min_snr_db = snr(rng);
+    if (coin(rng)) radio.min_sinr_db = sinr(rng);
+    for (int k = 0; k < 50; ++k) {
+      const Eigen::Vector3d p(xy(rng), xy(rng), z(rng));
+      const Link mine = link_at(stations, radio, p);
+      const channel::LinkQuality ref = channel::best_server(stations, p, radio);
+      ASSERT_EQ(mine.best, ref.best_station) << "trial " << trial << " point " << k;
+      ASSERT_NEAR(mine.snr_db, ref.snr_db, 1e-9);
+      ASSERT_NEAR(mine.sinr_db, ref.sinr_db, 1e-9);
+      // Verdicts agree except within rounding of a threshold (none expected at random).
+      ASSERT_EQ(mine.covered, ref.covered) << "snr " << mine.snr_db << " sinr " << mine.sinr_db;
+      ++checked;
+      covered += mine.covered ? 1 : 0;
+    }
+  }
+  // The random cases exercise both verdicts.
+  EXPECT_GT(covered, checked / 10);
+  EXPECT_LT(covered, checked - checked / 10);
+}
+
+TEST(VerifyModels, NoStationsMeansCovered) {
+  EXPECT_TRUE(link_at({}, channel::RadioParams{}, {1, 2, 3}).covered);
+}
+
+TEST(VerifyModels, BoxDistanceMatchesGeometry) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-50.0, 50.0), size(0.0, 30.0);
+  for (int i = 0; i < 2000; ++i) {
+    geometry::Box b;
+    b.min_m = {u(rng), u(rng), u(rng)};
+    b.max_m = b.min_m + Eigen::Vector3d(size(rng), size(rng), size(rng));
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    ASSERT_NEAR(box_distance_m(b.min_m, b.max_m, p), geometry::distance_to_box_m(b, p), 1e-12);
+  }
+  // Hand value: 3-4-5 from an edge.
+  EXPECT_DOUBLE_EQ(box_distance_m({0, 0, 0}, {1, 1, 1}, {4, 5, 0.5}), 5.0);
+}
+
+TEST(VerifyModels, ZoneMatchesGeometry) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 100.0), r(0.0, 40.0);
+  for (int i = 0; i < 2000; ++i) {
+    const geometry::NoFlyZone z{{u(rng), u(rng)}, r(rng), u(rng)};
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    ASSERT_EQ(in_zone(z, p), geometry::inside_zone(z, p));
+  }
+}
+
+TEST(VerifyModels, PadMatchesGeometryIsPad) {
+  std::mt19937_64 rng(5);
+  for (int fine : {1, 3, 4, 5, 20}) {
+    geometry::GridSpec g;
+    g.rows = 4;
+    g.cols = 5;
+    g.cell_m = 800.0;
+    g.fine_rows = fine;
+    g.fine_cols = fine == 20 ? 7 : fine;
+    std::uniform_real_distribution<double> x(0.0, g.width_m()), y(0.0, g.height_m());
+    int pads = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const Eigen::Vector2d p(x(rng), y(rng));
+      const geometry::MacroCell m = geometry::macro_cell_of(g, p);
+      const Eigen::Vector2d p_M = p - geometry::macro_origin_W(g, m);
+      const geometry::FineCell f = geometry::fine_cell_of_M(g, p_M);
+      const bool mine = over_pad(g, m, p.x(), p.y());
+      ASSERT_EQ(mine, geometry::is_pad(g, f)) << "fine " << fine << " at " << p.transpose();
+      pads += mine ? 1 : 0;
+    }
+    EXPECT_GT(pads, 0) << fine;
+  }
+  // Hand values: 100 m cells, 4 fine → pad [25, 75); 3 fine → [33.3, 66.7).
+  geometry::GridSpec g;
+  g.rows = g.cols = 3;
+  g.cell_m = 100.0;
+  g.fine_rows = g.fine_cols = 4;
+  EXPECT_TRUE(over_pad(g, {1, 2}, 225.0, 125.0));
+  EXPECT_TRUE(over_pad(g, {1, 2}, 274.99, 174.99));
+  EXPECT_FALSE(over_pad(g, {1, 2}, 275.0, 150.0));
+  EXPECT_FALSE(over_pad(g, {1, 1}, 250.0, 150.0));  // that point is in cell [1, 2]
+  g.fine_rows = g.fine_cols = 3;
+  EXPECT_TRUE(over_pad(g, {0, 0}, 50.0, 50.0));
+  EXPECT_FALSE(over_pad(g, {0, 0}, 30.0, 50.0));
+}
+
+TEST(VerifyModels, SegmentEnergyHandValues) {
+  // 100 m level at 10 m/s, 100 s endurance: 10 s → 0.1.
+  EXPECT_DOUBLE_EQ(segment_energy({0, 0, 10}, {100, 0, 10}, 10.0, 0.05, 100.0), 0.1);
+  // Climb 10 m: (1 s + 10·0.05 s)/100 = 0.015; descending costs only its length: 0.01.
+  EXPECT_DOUBLE_EQ(segment_energy({0, 0, 0}, {0, 0, 10}, 10.0, 0.05, 100.0), 0.015);
+  EXPECT_DOUBLE_EQ(segment_energy({0, 0, 10}, {0, 0, 0}, 10.0, 0.05, 100.0), 0.01);
+  // SPEC example: 40 m climb at 13.333 m/s, 600 s: (3 + 2)/600 = 0.008333.
+  EXPECT_NEAR(segment_energy({0, 0, 0}, {0, 0, 40}, 40.0 / 3.0, 0.05, 600.0), 5.0 / 600.0, 1e-15);
+}
+
+TEST(VerifyModels, MacroCellOfPoint) {
+  geometry::GridSpec g;
+  g.rows = 2;
+  g.cols = 3;
+  g.cell_m = 10.0;
+  EXPECT_EQ(macro_cell_at(g, 0.0, 0.0), (geometry::MacroCell{0, 0}));
+  EXPECT_EQ(macro_cell_at(g, 29.999, 19.999), (geometry::MacroCell{1, 2}));
+  EXPECT_FALSE(macro_cell_at(g, 30.0, 5.0).has_value());
+  EXPECT_FALSE(macro_cell_at(g, -0.001, 5.0).has_value());
+  EXPECT_FALSE(macro_cell_at(g, std::nan(""), 5.0).has_value());
+}
+
+}  // namespace
+}  // namespace uavplan::plan::detail
