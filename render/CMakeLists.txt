@@ -1,0 +1,14 @@
+add_library(uavplan_render
+  colormap.cpp
+  figures.cpp
+  mission3d.cpp
+  detail/canvas.cpp
+  detail/gl_context.cpp
+  detail/scene.cpp)
+add_library(uavplan::render ALIAS uavplan_render)
+target_include_directories(uavplan_render PUBLIC ${PROJECT_SOURCE_DIR})
+# render.hpp includes mission/ and plan/plan.hpp (header-only value types): no uavplan::plan link.
+# Never OpenGL::GL / libGL: glvnd would take every gl call and render black (DEPENDENCIES.md).
+target_link_libraries(uavplan_render
+  PUBLIC uavplan::mission uavplan::geometry uavplan::channel
+  PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO uavplan::octomap uavplan::warnings)
