@@ -1,0 +1,141 @@
+// The only translation unit that includes CLI11 (it is slow to compile, DEPENDENCIES.md). Each
+// subcommand is declared here with its options and dispatched to its cmd_*() function.
+//
+// To add a subcommand: declare its options struct and cmd_*() in commands.hpp, implement it in its
+// own cmd_*.cpp, then add an add_*() below and one dispatch line in run_cli.
+#include "app/cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <system_error>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/plan_commands.hpp"
+#include "mission/mission.hpp"
+
+namespace uavplan::app {
+namespace {
+
+CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "validate", "Check a mission file; print a summary (grid, stations, battery, coverage)");
+  sub->add_option("MISSION", o.mission, "mission JSON file (SPEC \"Mission file\")")->required();
+  return sub;
+}
+
+CLI::App* add_plan(CLI::App& app, PlanOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "plan", "Plan the mission: coarse route and recharge stops, fine 3D trajectory (SPEC plan file)");
+  sub->add_option("MISSION", o.mission, "mission JSON file")->required();
+  sub->add_option("-o,--output", o.output, "write the plan here (atomically); default: stdout");
+  sub->add_option("--images", o.images, "also render the standard images (and convergence.csv) into DIR");
+  sub->add_option("--seed", o.seed, "random seed (default: the mission's seed)");
+  sub->add_option("--coarse", o.coarse, "coarse method: paper | energy | exact (default: the mission's)");
+  sub->add_option("--fine", o.fine, "fine method: q | exact (default: the mission's)");
+  sub->add_flag("--coarse-only", o.coarse_only, "plan the coarse level alone (no trajectory)");
+  sub->add_option("--threads", o.threads, "worker threads (0 = all cores; the plan does not depend on it)");
+  sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
+  return sub;
+}
+
+CLI::App* add_verify(CLI::App& app, VerifyCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "verify", "Check a plan against its mission independently of the planner (exit 1 on violations)");
+  sub->add_option("MISSION", o.mission, "mission JSON file")->required();
+  sub->add_option("PLAN", o.plan, "plan JSON file")->required();
+  return sub;
+}
+
+CLI::App* add_render(CLI::App& app, RenderCliOptions& o) {
+  CLI::App* sub = app.add_subcommand("render", "Render a plan's images (3D views and figures) as PNG");
+  sub->add_option("MISSION", o.mission, "mission JSON file")->required();
+  sub->add_option("PLAN", o.plan, "plan JSON file")->required();
+  sub->add_option("-o,--output", o.output_dir, "output folder")->required();
+  sub->add_option("--width", o.width_px, "3D image width in pixels")->check(CLI::Range(64, 8192));
+  sub->add_option("--height", o.height_px, "3D image height in pixels")->check(CLI::Range(64, 8192));
+  return sub;
+}
+
+CLI::App* add_sweep(CLI::App& app, SweepCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "sweep", "The paper's Fig. 4: success rate against the number of extra random power stations");
+  sub->add_option("MISSION", o.mission, "mission JSON file (grid, start, destination, no-fly, battery)")
+      ->required();
+  sub->add_option("--ps", o.ps_range, "range of extra power stations MIN:MAX")->required();
+  sub->add_option("--trials", o.trials, "trials per number of power stations")->required();
+  sub->add_option("-o,--output", o.output_dir, "output folder for sweep.csv and sweep.png");
+  sub->add_flag("--paper", o.paper, "also run the paper learner (slow)");
+  sub->add_option("--threads", o.threads, "worker threads (0 = all cores; results do not depend on it)");
+  sub->add_option("--seed", o.seed, "random seed (default: the mission's seed)");
+  sub->add_flag("-q,--quiet", o.quiet, "no progress bar on stderr");
+  return sub;
+}
+
+}  // namespace
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"uavplan - hierarchical RL path planner for cellular-connected UAVs", "uavplan"};
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  ValidateOptions validate;
+  CLI::App* validate_cmd = add_validate(app, validate);
+  PlanOptions plan;
+  CLI::App* plan_cmd = add_plan(app, plan);
+  VerifyCliOptions verify;
+  CLI::App* verify_cmd = add_verify(app, verify);
+  RenderCliOptions render;
+  CLI::App* render_cmd = add_render(app, render);
+  SweepCliOptions sweep;
+  CLI::App* sweep_cmd = add_sweep(app, sweep);
+
+  // CLI11 reports an unknown first word as "A subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    try {
+      (void)app.get_subcommand(argv[1]);
+    } catch (const CLI::OptionNotFound&) {
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      err << "uavplan: usage error: unknown subcommand \"" << argv[1] << "\"; expected one of: "
+          << names << " (run 'uavplan --help')\n";
+      return kExitBadInput;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e, out, err);  // prints usage to `out`, returns 0
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    // One clear line; usage errors are "bad input" (exit 2), not CLI11's own codes.
+    err << "uavplan: usage error: " << e.what() << " (run 'uavplan --help')\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (validate_cmd->parsed()) return cmd_validate(validate, out, err);
+    if (plan_cmd->parsed()) return cmd_plan(plan, out, err);
+    if (verify_cmd->parsed()) return cmd_verify(verify, out, err);
+    if (render_cmd->parsed()) return cmd_render(render, out, err);
+    if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
+  } catch (const mission::InputError& e) {
+    err << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::system_error& e) {
+    // Output files that cannot be written (filesystem_error is a system_error): bad input, one line.
+    err << "uavplan: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "uavplan: internal error: " << e.what() << '\n';
+    return kExitInternal;
+  }
+  err << "uavplan: usage error: no subcommand given (run 'uavplan --help')\n";
+  return kExitBadInput;
+}
+
+}  // namespace uavplan::app

@@ -1,0 +1,125 @@
+// `uavplan plan`: the product's main job (SPEC "Command line"), and `uavplan verify`.
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/plan_commands.hpp"
+#include "mission/mission_io.hpp"
+#include "plan/plan_io.hpp"
+#include "plan/verify.hpp"
+#include "planner/planner.hpp"
+#include "render/render.hpp"
+
+namespace uavplan::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Writes text to path through a temporary file and a rename: never a half-written file.
+void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw mission::InputError(path.string(), "", "cannot write the file");
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
+  const mission::Mission m = mission::read_mission(o.mission);
+  planner::PlannerOptions po = planner::options_from_mission(m);
+  if (o.seed) po.seed = *o.seed;
+  if (o.coarse) {
+    const auto c = mission::coarse_method_from_string(*o.coarse);
+    if (!c) throw mission::InputError("--coarse", "", "expected paper, energy or exact, got \"" + *o.coarse + "\"");
+    po.coarse_method = *c;
+  }
+  if (o.fine) {
+    const auto f = mission::fine_method_from_string(*o.fine);
+    if (!f) throw mission::InputError("--fine", "", "expected q or exact, got \"" + *o.fine + "\"");
+    po.fine_method = *f;
+  }
+  po.coarse_only = o.coarse_only;
+  po.threads = o.threads;
+  // Output folders are checked before the work, so that a typo does not cost a whole plan.
+  if (o.output && o.output->has_parent_path() && !std::filesystem::is_directory(o.output->parent_path())) {
+    throw mission::InputError(o.output->string(), "", "the output folder does not exist");
+  }
+  const auto t_start = Clock::now();
+  Clock::time_point t_stage = t_start;
+  if (!o.quiet) {
+    po.progress = [&](std::string_view stage, double f) {
+      if (f <= 0.0) {
+        t_stage = Clock::now();
+        err << "uavplan: " << stage << " ..." << std::endl;
+      } else if (f >= 1.0) {
+        err << "uavplan: " << stage << " done ("
+            << std::chrono::duration<double>(Clock::now() - t_stage).count() << " s)" << std::endl;
+      }
+    };
+  }
+  const planner::PlannerResult r = planner::plan_mission(m, po);
+  const std::string json = plan::plan_to_json(r.plan);
+  if (o.output) {
+    plan::write_plan_atomic(r.plan, *o.output);
+  } else {
+    out << json;
+  }
+  if (o.images) {
+    std::filesystem::create_directories(*o.images);
+    render::RenderAllOptions ro;
+    ro.deltas = r.coarse.deltas;
+    for (const auto& f : render::render_all(m, r.plan, *o.images, ro)) {
+      if (!o.quiet) err << "uavplan: wrote " << f.string() << '\n';
+    }
+    if (!r.coarse.deltas.empty()) {
+      std::ostringstream csv;
+      csv << "episode,max_abs_delta_q\n";
+      for (std::size_t i = 0; i < r.coarse.deltas.size(); ++i) csv << i + 1 << ',' << r.coarse.deltas[i] << '\n';
+      write_text_atomic(*o.images / "convergence.csv", csv.str());
+    }
+  }
+  if (!o.quiet) {
+    for (const auto& n : r.stats.notes) err << "uavplan: note: " << n << '\n';
+    err << "uavplan: " << (r.plan.feasible ? "feasible" : "INFEASIBLE") << " plan, "
+        << r.plan.summary.coarse_steps << " macro moves, " << r.plan.summary.recharges
+        << " recharges, " << r.plan.summary.time_s << " s, min battery "
+        << r.plan.summary.min_battery << " ("
+        << std::chrono::duration<double>(Clock::now() - t_start).count() << " s)\n";
+  }
+  if (!r.plan.feasible) {
+    err << "uavplan: infeasible: " << r.plan.reason << '\n';
+    return kExitInfeasible;
+  }
+  return kExitOk;
+}
+
+int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& /*err*/) {
+  const mission::Mission m = mission::read_mission(o.mission);
+  const plan::Plan p = plan::read_plan(o.plan);
+  const plan::VerifyReport rep = plan::verify_plan(m, p);
+  out << plan::format_report(rep);
+  return rep.ok() ? kExitOk : kExitInfeasible;
+}
+
+int cmd_render(const RenderCliOptions& o, std::ostream& /*out*/, std::ostream& err) {
+  const mission::Mission m = mission::read_mission(o.mission);
+  const plan::Plan p = plan::read_plan(o.plan);
+  std::filesystem::create_directories(o.output_dir);
+  render::RenderAllOptions ro;
+  ro.view3d.width_px = o.width_px;
+  ro.view3d.height_px = o.height_px;
+  for (const auto& f : render::render_all(m, p, o.output_dir, ro)) err << "uavplan: wrote " << f.string() << '\n';
+  return kExitOk;
+}
+
+}  // namespace uavplan::app

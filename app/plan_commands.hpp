@@ -1,0 +1,61 @@
+// app/plan_commands — the subcommands that plan, check and draw: plan, verify, render, sweep.
+// Like commands.hpp, free of CLI11: cli.cpp fills these option structs.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "mission/mission.hpp"
+
+namespace uavplan::app {
+
+/// `uavplan plan MISSION [-o PLAN] [--images DIR] [--seed N] [--coarse M] [--fine M]
+/// [--coarse-only] [--threads N] [--quiet]`.
+struct PlanOptions {
+  std::filesystem::path mission;
+  std::optional<std::filesystem::path> output;  ///< none: the plan goes to stdout
+  std::optional<std::filesystem::path> images;  ///< render the standard images there
+  std::optional<std::uint64_t> seed;            ///< none: the mission's seed
+  std::optional<std::string> coarse;            ///< paper | energy | exact (none: mission's)
+  std::optional<std::string> fine;              ///< q | exact (none: mission's)
+  bool coarse_only{false};
+  unsigned threads{0};
+  bool quiet{false};
+};
+/// Plans; writes the plan (atomically) even when infeasible. 0 feasible, 1 infeasible.
+int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err);
+
+/// `uavplan verify MISSION PLAN`: 0 when the plan honours the mission, 1 with violations.
+struct VerifyCliOptions {
+  std::filesystem::path mission;
+  std::filesystem::path plan;
+};
+int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& err);
+
+/// `uavplan render MISSION PLAN -o DIR`.
+struct RenderCliOptions {
+  std::filesystem::path mission;
+  std::filesystem::path plan;
+  std::filesystem::path output_dir;
+  int width_px{1280};
+  int height_px{960};
+};
+int cmd_render(const RenderCliOptions& o, std::ostream& out, std::ostream& err);
+
+/// `uavplan sweep MISSION --ps MIN:MAX --trials N [-o DIR] [--paper] [--threads N]`.
+struct SweepCliOptions {
+  std::filesystem::path mission;
+  std::string ps_range{"0:60"};
+  int trials{100};
+  std::filesystem::path output_dir{"out/sweep"};
+  bool paper{false};  ///< also run the paper learner (slow: ~0.1–1 s a trial)
+  unsigned threads{0};
+  std::optional<std::uint64_t> seed;
+  bool quiet{false};
+};
+int cmd_sweep(const SweepCliOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace uavplan::app

@@ -1,0 +1,2 @@
+uavplan_add_bench(bench_two_level SOURCES two_level_bench.cpp
+                  LIBS uavplan::planner uavplan::plan uavplan::mission)

@@ -1,0 +1,78 @@
+// planner — the two-level loop of the paper's hierarchy (§I-A "coarse 2D planner on large cells in
+// each of which there is a fine 3D planner", §III): derive the coarse macro map from the fine
+// voxel maps (a macro move is open only when the fine free space connects the shared face, as
+// HPA*'s entrances; its energy and time come from fine shortest paths hub to hub), choose the
+// route and recharge stops with the coarse method, refine every macro cell of the route with the
+// fine method (entry where the previous cell left off, exit toward the next, over the pad at
+// recharge stops, landing at the destination), smooth, stitch, account battery and time along the
+// real trajectory, and feed true costs back to the coarse level when a refinement fails or breaks
+// the battery constraint (a bounded number of re-plans).
+//
+// Units: energy in full batteries, time in seconds, metres, world frame.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "coarse/coarse.hpp"
+#include "mission/mission.hpp"
+#include "plan/plan.hpp"
+
+namespace uavplan::planner {
+
+/// How a plan is made. Defaults come from the mission (method, seed) when the CLI does not say.
+struct PlannerOptions {
+  mission::CoarseMethod coarse_method{mission::CoarseMethod::energy};
+  mission::FineMethod fine_method{mission::FineMethod::q};
+  std::uint64_t seed{1};
+  bool coarse_only{false};  ///< SPEC --coarse-only: route, recharge stops, policy; no trajectory
+  bool smooth{true};        ///< shortcut + NLopt smoothing of every macro cell's voxel path
+  int max_replans{8};       ///< coarse re-plans after failed refinements / battery overruns
+  unsigned threads{0};      ///< 0 = hardware concurrency (results do not depend on it)
+  /// Called with a stage name and a fraction in [0, 1] of that stage (progress on stderr).
+  std::function<void(std::string_view stage, double fraction)> progress;
+};
+
+/// Options from the mission's own `coarse.method`, `fine.method` and `seed`.
+PlannerOptions options_from_mission(const mission::Mission& m);
+
+/// Where the time went (for the bench and `plan -v`).
+struct PlannerStats {
+  double voxel_maps_s{0.0};
+  double coarse_map_s{0.0};
+  double coarse_s{0.0};
+  double refine_s{0.0};
+  double smooth_s{0.0};
+  int replans{0};
+  int refined_cells{0};
+  int fine_fallbacks{0};  ///< fine learner queries that did not converge and were solved exactly
+  double energy_before_smoothing{0.0};
+  double energy_after_smoothing{0.0};
+  std::vector<std::string> notes;  ///< cells made no-fly, stations unusable, re-plan causes
+};
+
+/// A plan with what produced it: the coarse answer (deltas for Fig. 3) and the map it ran on.
+struct PlannerResult {
+  plan::Plan plan;
+  coarse::CoarseResult coarse;
+  PlannerStats stats;
+};
+
+/// The coarse map SPEC's --coarse-only accounting uses: uniform cost per macro move
+/// (cell_m/(speed·endurance), cell_m/speed), the mission's power stations, no-fly cells, plus
+/// (issue #3 §1) macro cells in which no voxel centre is covered at any altitude when base
+/// stations are listed. Reasons for cells made no-fly are appended to `notes` when given.
+coarse::MacroMap coarse_only_map(const mission::Mission& m, std::vector<std::string>* notes = nullptr);
+
+/// The coarse parameters of a mission (paper rewards/episodes/γ/α; seeds from `seed`).
+coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMethod method,
+                                   std::uint64_t seed);
+
+/// Plans the mission. Infeasible missions come back as plan.feasible = false with a reason naming
+/// the cell or the constraint; only misuse throws.
+PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& options);
+
+}  // namespace uavplan::planner
