@@ -607,14 +607,23 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
                       " (blocked or uncovered from the first altitude to the ground)";
     return res;
   }
+  std::string uncovered_list;  // cells blocked by coverage alone: one note, not one per cell
+  int uncovered_count = 0;
   for (std::size_t i = 0; i < fw.maps.size(); ++i) {
     const MacroCell c = geometry::macro_from_index(g, i);
     const coarse::Cell cc = to_coarse(c);
     if (m.is_no_fly_cell(c)) continue;
     if (fw.fields[i].hub.empty() && !endpoint(m, c)) {
       map.set_kind(cc, coarse::CellKind::no_fly);
-      res.stats.notes.push_back("cell " + cell_str(c) + " is impassable: " +
-                                fine::summary(fw.maps[i]));
+      const bool coverage_only = std::all_of(fw.maps[i].reasons.begin(), fw.maps[i].reasons.end(),
+                                             [](std::uint8_t r) { return r == fine::kUncovered; });
+      if (coverage_only) {
+        ++uncovered_count;
+        uncovered_list += (uncovered_list.empty() ? "" : " ") + cell_str(c);
+      } else {
+        res.stats.notes.push_back("cell " + cell_str(c) + " is impassable: " +
+                                  fine::summary(fw.maps[i]));
+      }
       continue;
     }
     if (map.is_power_station(cc) && c != m.start && fw.fields[i].pad_free.empty()) {
@@ -622,6 +631,12 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       res.stats.notes.push_back("power station " + cell_str(c) +
                                 " is unusable: every voxel over its pad is no-fly");
     }
+  }
+  if (uncovered_count > 0) {
+    res.stats.notes.insert(res.stats.notes.begin(),
+                           std::to_string(uncovered_count) +
+                               " cells are no-fly for the coarse level: no voxel is covered: " +
+                               uncovered_list);
   }
   for (std::size_t i = 0; i < fw.maps.size(); ++i) {
     const MacroCell c = geometry::macro_from_index(g, i);
