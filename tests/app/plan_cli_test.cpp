@@ -1,0 +1,223 @@
+// The planning subcommands end to end through run_cli: plan, verify, render, sweep — exit codes,
+// files written (or not), byte-identical output, and the one-line errors of bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "tests/mission/test_support.hpp"
+#include "tests/planner/planner_fixtures.hpp"
+
+// OSMesa and fontconfig keep process-lifetime caches that LeakSanitizer would report.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\nleak:libOSMesa.so\n";
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using uavplan::testing::TempDir;
+
+struct CliResult {
+  int code{-1};
+  std::string out, err;
+};
+
+CliResult run(const std::vector<std::string>& args) {
+  std::vector<const char*> argv{"uavplan"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  CliResult r;
+  r.code = uavplan::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::size_t count_lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace
+
+TEST(PlanCli, PlanWritesAPlanThatVerifies) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path plan = dir.path() / "plan.json";
+  const CliResult r = run({"plan", mission.string(), "-o", plan.string(), "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());  // the plan went to the file
+  EXPECT_THAT(r.err, HasSubstr("feasible plan"));
+  EXPECT_THAT(r.err, HasSubstr("voxel maps ..."));  // progress per stage
+  const auto j = nlohmann::json::parse(slurp(plan));
+  EXPECT_TRUE(j.at("feasible").get<bool>());
+  EXPECT_EQ(j.at("trajectory").front().at("event"), "takeoff");
+  EXPECT_EQ(j.at("trajectory").back().at("event"), "land");
+  const CliResult v = run({"verify", mission.string(), plan.string()});
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_THAT(v.out, HasSubstr("verify: OK"));
+  // No temporary file is left beside the plan.
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 2U);
+}
+
+TEST(PlanCli, SameSeedSameBytesWhateverTheThreadsAndStdoutMatchesTheFile) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const CliResult a = run({"plan", mission.string(), "-q", "--threads", "1"});
+  const CliResult b = run({"plan", mission.string(), "-q", "--threads", "2"});
+  ASSERT_EQ(a.code, 0);
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_TRUE(a.err.empty());  // --quiet
+  const fs::path plan = dir.path() / "p.json";
+  ASSERT_EQ(run({"plan", mission.string(), "-q", "-o", plan.string()}).code, 0);
+  EXPECT_EQ(slurp(plan), a.out);
+  // Another seed is a different run of the learners, still a valid plan.
+  const CliResult c = run({"plan", mission.string(), "-q", "--seed", "99"});
+  ASSERT_EQ(c.code, 0);
+  EXPECT_THAT(c.out, HasSubstr("\"seed\": 99"));
+}
+
+TEST(PlanCli, EveryMethodCombinationPlansAndVerifies) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  for (const char* coarse : {"energy", "exact"}) {
+    for (const char* fine : {"q", "exact"}) {
+      const fs::path plan = dir.path() / (std::string(coarse) + "-" + fine + ".json");
+      const CliResult r = run({"plan", mission.string(), "-q", "--coarse", coarse, "--fine", fine,
+                               "-o", plan.string()});
+      ASSERT_EQ(r.code, 0) << coarse << "/" << fine << ": " << r.err;
+      const CliResult v = run({"verify", mission.string(), plan.string()});
+      EXPECT_EQ(v.code, 0) << coarse << "/" << fine << ":\n" << v.out;
+    }
+  }
+}
+
+TEST(PlanCli, CoarseOnlyPlanHasNoTrajectoryAndVerifies) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path plan = dir.path() / "c.json";
+  ASSERT_EQ(run({"plan", mission.string(), "-q", "--coarse-only", "-o", plan.string()}).code, 0);
+  const auto j = nlohmann::json::parse(slurp(plan));
+  EXPECT_FALSE(j.contains("trajectory"));
+  EXPECT_EQ(j.at("coarse").at("policy").size(), 5U);
+  EXPECT_EQ(run({"verify", mission.string(), plan.string()}).code, 0);
+}
+
+TEST(PlanCli, InfeasibleMissionExitsOneAndStillWritesThePlanWithAReason) {
+  TempDir dir;
+  const fs::path mission = dir.write(
+      "m.json", uavplan::fixtures::small_mission_json(R"(, "no_fly_cells": [[3, 4], [4, 3], [3, 3]])"));
+  const fs::path plan = dir.path() / "plan.json";
+  const CliResult r = run({"plan", mission.string(), "-o", plan.string(), "--coarse", "exact"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("infeasible: "));
+  const auto j = nlohmann::json::parse(slurp(plan));
+  EXPECT_FALSE(j.at("feasible").get<bool>());
+  EXPECT_THAT(j.at("reason").get<std::string>(), HasSubstr("walled off"));
+  // verify refuses an infeasible plan (exit 1), it does not crash on it.
+  EXPECT_EQ(run({"verify", mission.string(), plan.string()}).code, 1);
+}
+
+TEST(PlanCli, TamperedPlanFailsVerify) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const CliResult r = run({"plan", mission.string(), "-q"});
+  ASSERT_EQ(r.code, 0);
+  auto j = nlohmann::json::parse(r.out);
+  auto& w = j.at("trajectory").at(3);
+  w["battery"] = w.at("battery").get<double>() + 0.05;
+  const fs::path plan = dir.write("tampered.json", j.dump(2));
+  const CliResult v = run({"verify", mission.string(), plan.string()});
+  EXPECT_EQ(v.code, 1);
+  EXPECT_THAT(v.out, HasSubstr("battery_mismatch"));
+}
+
+TEST(PlanCli, BadInputIsOneLineAndExitTwoWithNoOutputFile) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path plan = dir.path() / "plan.json";
+  CliResult r = run({"plan", mission.string(), "--coarse", "greedy", "-o", plan.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "--coarse: expected paper, energy or exact, got \"greedy\"\n");
+  EXPECT_FALSE(fs::exists(plan));
+  r = run({"plan", mission.string(), "--fine", "dqn"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(count_lines(r.err), 1U);
+  r = run({"plan", mission.string(), "-o", (dir.path() / "no/such/dir/plan.json").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("the output folder does not exist"));
+  r = run({"plan", (dir.path() / "missing.json").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(count_lines(r.err), 1U);
+  // A plan file that is not a plan.
+  const fs::path junk = dir.write("junk.json", R"({"mission": "small", "feasible": "yes"})");
+  r = run({"verify", mission.string(), junk.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("/feasible"));
+}
+
+TEST(PlanCli, RenderAndPlanImagesWriteTheStandardSet) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path plan = dir.path() / "plan.json";
+  const fs::path images = dir.path() / "images";
+  ASSERT_EQ(run({"plan", mission.string(), "-q", "-o", plan.string(), "--images", images.string()})
+                .code,
+            0);
+  for (const char* f : {"3d_overview.png", "3d_top.png", "policy.png", "battery.png",
+                        "coverage.png", "convergence.png", "convergence.csv"}) {
+    EXPECT_TRUE(fs::exists(images / f)) << f;
+  }
+  const std::string csv = slurp(images / "convergence.csv");
+  EXPECT_EQ(csv.rfind("episode,max_abs_delta_q\n", 0), 0U);
+  const fs::path again = dir.path() / "again";
+  const CliResult r = run({"render", mission.string(), plan.string(), "-o", again.string(),
+                           "--width", "320", "--height", "240"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(again / "3d_overview.png"));
+  // The figures do not depend on the 3D size: same plan, same policy map bytes.
+  EXPECT_EQ(slurp(again / "policy.png"), slurp(images / "policy.png"));
+}
+
+TEST(PlanCli, SweepWritesCsvAndFigureAndRefusesBadRanges) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path out = dir.path() / "sweep";
+  const CliResult r = run({"sweep", mission.string(), "--ps", "0:4", "--trials", "5", "-o",
+                           out.string(), "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = slurp(out / "sweep.csv");
+  EXPECT_EQ(count_lines(csv), 6U);  // header + n = 0..4
+  EXPECT_EQ(csv, r.out);
+  EXPECT_TRUE(fs::exists(out / "sweep.png"));
+  EXPECT_THAT(r.err, HasSubstr("25/25 trials"));  // the progress bar ends at the total
+  const CliResult same = run({"sweep", mission.string(), "--ps", "0:4", "--trials", "5", "-o",
+                              out.string(), "--threads", "1", "-q"});
+  EXPECT_EQ(same.out, r.out);  // independent of the thread count
+  for (const char* bad : {"5:2", "x:3", "-1:2", "3"}) {
+    const CliResult b = run({"sweep", mission.string(), "--ps", bad, "--trials", "5", "-o",
+                             out.string()});
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_THAT(b.err, HasSubstr("--ps: expected MIN:MAX")) << bad;
+  }
+  const CliResult many = run({"sweep", mission.string(), "--ps", "0:500", "--trials", "5"});
+  EXPECT_EQ(many.code, 2);
+  EXPECT_THAT(many.err, HasSubstr("extra power stations fit"));
+}
