@@ -81,6 +81,12 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     for (const auto& f : render::render_all(m, r.plan, *o.images, ro)) {
       if (!o.quiet) err << "uavplan: wrote " << f.string() << '\n';
     }
+    if (!r.plan.policy.empty()) {
+      // The Fig. 2 letters as text too, one row per line (row 0 first, as in the paper).
+      std::string text;
+      for (const auto& row : r.plan.policy) text += row + '\n';
+      write_text_atomic(*o.images / "policy.txt", text);
+    }
     if (!r.coarse.deltas.empty()) {
       std::ostringstream csv;
       csv << "episode,max_abs_delta_q\n";

@@ -182,11 +182,14 @@ TEST(PlanCli, RenderAndPlanImagesWriteTheStandardSet) {
                 .code,
             0);
   for (const char* f : {"3d_overview.png", "3d_top.png", "policy.png", "battery.png",
-                        "coverage.png", "convergence.png", "convergence.csv"}) {
+                        "coverage.png", "convergence.png", "convergence.csv", "policy.txt"}) {
     EXPECT_TRUE(fs::exists(images / f)) << f;
   }
   const std::string csv = slurp(images / "convergence.csv");
   EXPECT_EQ(csv.rfind("episode,max_abs_delta_q\n", 0), 0U);
+  const std::string policy = slurp(images / "policy.txt");
+  EXPECT_EQ(count_lines(policy), 5U);
+  EXPECT_EQ(policy.substr(4 * 6 + 4, 1), "*");  // row 4, column 4: the destination
   const fs::path again = dir.path() / "again";
   const CliResult r = run({"render", mission.string(), plan.string(), "-o", again.string(),
                            "--width", "320", "--height", "240"});

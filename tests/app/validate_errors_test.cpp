@@ -45,6 +45,9 @@ struct Case {
                                        ///< and contain every phrase
 };
 
+// Without this GoogleTest prints each case as a hex dump, and ctest's test list becomes unreadable.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 std::function<std::string()> mutate(std::function<void(json&)> f) {
   return [f] {
     json m = spec_example();
