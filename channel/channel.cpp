@@ -95,10 +95,87 @@ CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radi
   }
   min_snr_linear_ = db_to_linear(radio_.min_snr_db);
   if (radio_.min_sinr_db) min_sinr_linear_ = db_to_linear(*radio_.min_sinr_db);
+  double max_reach_m = 0.0;
+  for (double k : snr_gain_m2_) {
+    reach2_m2_.push_back(k / min_snr_linear_);
+    max_reach_m = std::max(max_reach_m, std::sqrt(reach2_m2_.back()));
+  }
+  // Buckets pay off from a few dozen stations; with SINR every station interferes: no pruning.
+  constexpr std::size_t kBucketFrom = 16;
+  constexpr int kMaxBucketsPerAxis = 1024;
+  if (min_sinr_linear_ || stations_.size() < kBucketFrom || !std::isfinite(max_reach_m)) return;
+  Eigen::Vector2d lo = positions_m_.front().head<2>(), hi = lo;
+  for (const auto& p : positions_m_) {
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  }
+  const double pad_m = max_reach_m + 1.0;  // every ball lies inside [lo − pad, hi + pad]
+  lo.array() -= pad_m;
+  hi.array() += pad_m;
+  const Eigen::Vector2d extent = hi - lo;
+  bucket_m_ = std::max({max_reach_m, extent.maxCoeff() / kMaxBucketsPerAxis, 1.0});
+  bucket_origin_m_ = lo;
+  buckets_x_ = static_cast<int>(std::ceil(extent.x() / bucket_m_)) + 1;
+  buckets_y_ = static_cast<int>(std::ceil(extent.y() / bucket_m_)) + 1;
+  buckets_.assign(static_cast<std::size_t>(buckets_x_) * buckets_y_, {});
+  for (std::size_t i = 0; i < positions_m_.size(); ++i) {
+    // Conservative: the ball's horizontal extent, inflated by a metre (d is clamped at 1 m).
+    const double r = std::sqrt(reach2_m2_[i]) * (1.0 + 1e-9) + 1.0;
+    const Eigen::Vector2d c = positions_m_[i].head<2>() - bucket_origin_m_;
+    const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - r) / bucket_m_)));
+    const int x1 = std::min(buckets_x_ - 1, static_cast<int>(std::floor((c.x() + r) / bucket_m_)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - r) / bucket_m_)));
+    const int y1 = std::min(buckets_y_ - 1, static_cast<int>(std::floor((c.y() + r) / bucket_m_)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        buckets_[static_cast<std::size_t>(y) * buckets_x_ + x].push_back(static_cast<int>(i));
+  }
+  use_buckets_ = true;
+}
+
+const std::vector<int>* CoverageField::bucket_of(const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector2d q = (p_W.head<2>() - bucket_origin_m_) / bucket_m_;
+  if (!(q.x() >= 0.0) || !(q.y() >= 0.0) || q.x() >= buckets_x_ || q.y() >= buckets_y_) {
+    return nullptr;  // outside every ball (or not finite)
+  }
+  return &buckets_[static_cast<std::size_t>(q.y()) * buckets_x_ + static_cast<std::size_t>(q.x())];
+}
+
+bool CoverageField::segment_in_one_ball(const Eigen::Vector3d& a_W,
+                                        const Eigen::Vector3d& b_W) const {
+  if (min_sinr_linear_ || stations_.empty()) return false;
+  const auto inside_both = [&](std::size_t i) {
+    const double r2 = reach2_m2_[i] * (1.0 - 1e-9);
+    return (a_W - positions_m_[i]).squaredNorm() <= r2 && (b_W - positions_m_[i]).squaredNorm() <= r2;
+  };
+  if (use_buckets_) {
+    const std::vector<int>* bucket = bucket_of(a_W);
+    if (!bucket) return false;
+    for (int i : *bucket) {
+      if (inside_both(static_cast<std::size_t>(i))) return true;
+    }
+    return false;
+  }
+  for (std::size_t i = 0; i < positions_m_.size(); ++i) {
+    if (inside_both(i)) return true;
+  }
+  return false;
 }
 
 bool CoverageField::covered(const Eigen::Vector3d& p_W) const {
   if (stations_.empty()) return true;
+  if (use_buckets_) {
+    // SNR only: covered ⇔ max_i SNR_i ≥ S_min ⇔ some station's SNR ≥ S_min.
+    const std::vector<int>* bucket = bucket_of(p_W);
+    if (!bucket) return false;
+    for (int i : *bucket) {
+      const auto k = static_cast<std::size_t>(i);
+      if (snr_gain_m2_[k] / std::max((p_W - positions_m_[k]).squaredNorm(), 1.0) >= min_snr_linear_) {
+        return true;
+      }
+    }
+    return false;
+  }
   // SNR_i = K_i/d_i² (noise-normalised received power). Best server = largest SNR.
   double best = 0.0;
   double total = 0.0;

@@ -98,6 +98,12 @@ class CoverageField {
   /// covered() for every point; out[i] = 1 when points[i] is covered. Sizes must match.
   void covered_batch(std::span<const Eigen::Vector3d> points, std::span<std::uint8_t> out) const;
 
+  /// True when, without an SINR constraint, one station's coverage ball (eq. 1: d² ≤ γ0/S_min,
+  /// shrunk by 1e-9 relative so that rounding never accepts an uncovered point) holds both a_W
+  /// and b_W: a ball is convex, so the whole segment is covered. False with min_sinr_db set or
+  /// no stations (the caller then samples).
+  bool segment_in_one_ball(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
+
   const std::vector<BaseStation>& stations() const { return stations_; }
   const RadioParams& radio() const { return radio_; }
 
@@ -108,6 +114,18 @@ class CoverageField {
   std::vector<double> snr_gain_m2_;  ///< K_i = P_i·β0/σ² (linear): SNR_i = K_i / d_i²
   double min_snr_linear_{10.0};
   std::optional<double> min_sinr_linear_;
+  std::vector<double> reach2_m2_;  ///< K_i/S_min: squared radius of station i's coverage ball
+
+  // Without SINR, a point is covered iff it lies in some station's ball, so only stations whose
+  // ball reaches the point's column matter: a uniform 2D bucket grid lists, per bucket, the
+  // stations whose ball overlaps it. Exact (the lists are conservative), and it makes a query
+  // cost the few stations nearby instead of all of them (1 156 stations on an 80 km grid).
+  const std::vector<int>* bucket_of(const Eigen::Vector3d& p_W) const;
+  bool use_buckets_{false};
+  double bucket_m_{1.0};
+  Eigen::Vector2d bucket_origin_m_{0.0, 0.0};
+  int buckets_x_{0}, buckets_y_{0};
+  std::vector<std::vector<int>> buckets_;
 };
 
 }  // namespace uavplan::channel

@@ -23,17 +23,6 @@ FreeSpace::FreeSpace(const mission::Mission& mission, geometry::World world,
   for (const geometry::MacroCell& c : mission.no_fly_cells) {
     if (geometry::contains(g, c)) no_fly_cell_[geometry::macro_index(g, c)] = 1;
   }
-  // SNR-only coverage of one station is the ball d² ≤ γ0/S_min (eq. 1 / SPEC): convex.
-  const channel::RadioParams& radio = coverage_.radio();
-  snr_only_ = !radio.min_sinr_db.has_value();
-  if (snr_only_) {
-    const double s_min = std::pow(10.0, radio.min_snr_db / 10.0);
-    for (const channel::BaseStation& bs : coverage_.stations()) {
-      ball_center_m_.push_back(bs.position_m);
-      // Shrunk by 1e-9 relative so that rounding at the rim never accepts an uncovered point.
-      ball_radius2_m2_.push_back(channel::reference_snr_linear(bs, radio) / s_min * (1.0 - 1e-9));
-    }
-  }
 }
 
 std::uint8_t FreeSpace::point_reasons(const Eigen::Vector3d& p_W) const {
@@ -50,14 +39,8 @@ std::uint8_t FreeSpace::point_reasons(const Eigen::Vector3d& p_W) const {
 
 bool FreeSpace::covered_segment_fast(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const {
   if (coverage_.stations().empty()) return true;  // SPEC: no stations, no constraint
-  if (!snr_only_) return false;
-  for (std::size_t i = 0; i < ball_center_m_.size(); ++i) {
-    if ((a_W - ball_center_m_[i]).squaredNorm() <= ball_radius2_m2_[i] &&
-        (b_W - ball_center_m_[i]).squaredNorm() <= ball_radius2_m2_[i]) {
-      return true;
-    }
-  }
-  return false;
+  // SNR-only coverage of one station is the ball d² ≤ γ0/S_min (eq. 1 / SPEC): convex.
+  return coverage_.segment_in_one_ball(a_W, b_W);
 }
 
 std::uint8_t FreeSpace::segment_reasons(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,

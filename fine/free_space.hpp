@@ -70,9 +70,6 @@ class FreeSpace {
   double max_step_m_;
   double safety_radius_m_;
   std::vector<std::uint8_t> no_fly_cell_;  ///< per macro_index
-  bool snr_only_{true};                    ///< min_sinr_db unset: covered region = union of balls
-  std::vector<Eigen::Vector3d> ball_center_m_;
-  std::vector<double> ball_radius2_m2_;  ///< slightly shrunk: a safe inner bound
 };
 
 /// The world of a mission: its boxes, zones and OctoMap file. Throws like geometry::World.

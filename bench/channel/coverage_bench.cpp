@@ -3,8 +3,10 @@
 // paper's 16 km area at 40 m spacing), SNR-only and with the SINR constraint, against the
 // log-domain reference best_server(). Prints the median of 7 runs and queries/s.
 //
-// Physical limit: each query is 20 × (3 sub, 3 mul-add, 1 max, 1 div) ≈ 20 × ~10 flops; at
-// ~2–4 Gflop/s per core scalar that bounds us near 10–20 M queries/s per core.
+// Physical limit: a full scan is 20 × (3 sub, 3 mul-add, 1 max, 1 div) ≈ 20 × ~10 flops; at
+// ~2–4 Gflop/s per core scalar that bounds it near 10–20 M queries/s per core. SNR-only queries
+// beat that by visiting only the stations of the point's bucket (stations whose ball reaches it)
+// and stopping at the first that covers; with SINR every station interferes and is visited.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

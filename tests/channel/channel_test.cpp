@@ -176,3 +176,65 @@ TEST(CoverageField, BatchMatchesPointwiseAndBestServer) {
   std::vector<std::uint8_t> wrong(3);
   EXPECT_THROW(field.covered_batch(pts, wrong), std::invalid_argument);
 }
+
+TEST(CoverageField, BucketedQueriesMatchTheFullScanWithManyStations) {
+  // ≥ 16 stations without SINR switch CoverageField to its bucket grid: answers must not change.
+  RadioParams radio;
+  radio.min_snr_db = 12.0;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> xy(0.0, 20000.0), dbm(5.0, 25.0);
+  std::vector<BaseStation> st;
+  for (int i = 0; i < 200; ++i) {
+    const bool aerial = i % 7 == 0;
+    st.push_back({std::to_string(i), aerial ? StationType::aerial : StationType::ground,
+                  {xy(rng), xy(rng), aerial ? 300.0 : 25.0}, dbm(rng)});
+  }
+  const CoverageField field(st, radio);
+  std::uniform_real_distribution<double> wide(-3000.0, 23000.0), z(0.0, 400.0);
+  int covered = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d p(wide(rng), wide(rng), z(rng));
+    const bool expected = best_server(st, p, radio).covered;
+    ASSERT_EQ(field.covered(p), expected) << p.transpose();
+    covered += expected;
+  }
+  EXPECT_GT(covered, 2000);
+  EXPECT_LT(covered, 18000);
+  // Right at a rim: the bucket lists must be conservative.
+  for (const auto& s : st) {
+    const double r = *coverage_radius_m(s, 60.0, radio);
+    const Eigen::Vector3d in = s.position_m + Eigen::Vector3d(r * (1 - 1e-7), 0.0, 60.0 - s.position_m.z());
+    EXPECT_TRUE(field.covered(in)) << s.id;
+  }
+}
+
+TEST(CoverageField, SegmentInOneBallAgreesWithBruteForce) {
+  RadioParams radio;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> xy(0.0, 12000.0);
+  std::vector<BaseStation> st;
+  for (int i = 0; i < 40; ++i) st.push_back({std::to_string(i), StationType::ground, {xy(rng), xy(rng), 25.0}, 15.0});
+  const CoverageField field(st, radio);
+  const CoverageField few(std::vector<BaseStation>(st.begin(), st.begin() + 3), radio);
+  std::uniform_real_distribution<double> step(-600.0, 600.0), z(20.0, 150.0);
+  int yes = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const Eigen::Vector3d a(xy(rng), xy(rng), z(rng));
+    const Eigen::Vector3d b = a + Eigen::Vector3d(step(rng), step(rng), 0.0);
+    for (const CoverageField* f : {&field, &few}) {
+      bool expected = false;
+      for (const auto& s : f->stations()) {
+        const double r2 = reference_snr_linear(s, radio) / std::pow(10.0, radio.min_snr_db / 10.0) * (1 - 1e-9);
+        expected |= (a - s.position_m).squaredNorm() <= r2 && (b - s.position_m).squaredNorm() <= r2;
+      }
+      ASSERT_EQ(f->segment_in_one_ball(a, b), expected);
+      yes += expected;
+      if (expected) {  // convexity: then every point between is covered
+        EXPECT_TRUE(f->covered(0.5 * (a + b)));
+      }
+    }
+  }
+  EXPECT_GT(yes, 200);
+  radio.min_sinr_db = 0.0;
+  EXPECT_FALSE(CoverageField(st, radio).segment_in_one_ball(st[0].position_m, st[0].position_m));
+}
