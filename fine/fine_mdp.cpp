@@ -17,24 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Voxel step_voxel(const Voxel& v, Move m) {
-  switch (m) {
-    case Move::U:
-      return {v.row - 1, v.col, v.level};
-    case Move::D:
-      return {v.row + 1, v.col, v.level};
-    case Move::L:
-      return {v.row, v.col - 1, v.level};
-    case Move::R:
-      return {v.row, v.col + 1, v.level};
-    case Move::A:
-      return {v.row, v.col, v.level + 1};
-    case Move::W:
-      return {v.row, v.col, v.level - 1};
-  }
-  return v;
-}
-
 void check_uav(const mission::UavParams& uav) {
   if (!(uav.speed_mps > 0.0) || !(uav.endurance_s > 0.0) || !(uav.climb_s_per_m >= 0.0) ||
       !std::isfinite(uav.speed_mps) || !std::isfinite(uav.endurance_s) ||
@@ -96,7 +78,7 @@ FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission:
     const Eigen::Vector3d a = geometry::voxel_center_M(g, v);
     for (int act = 0; act < 6; ++act) {
       const auto m = static_cast<Move>(act);
-      const Voxel t = step_voxel(v, m);
+      const Voxel t = geometry::neighbour(v, m);
       if (!geometry::contains(g, t) || !map.can_move(v, m)) continue;
       cost_[s * 6 + static_cast<std::size_t>(act)] =
           segment_energy(a, geometry::voxel_center_M(g, t), uav);
@@ -132,8 +114,8 @@ bool FineMdp::allowed(std::size_t s, int a) const {
 
 std::size_t FineMdp::next(std::size_t s, int a) const {
   const GridSpec& g = map_->grid;
-  return geometry::voxel_index(g,
-                               step_voxel(geometry::voxel_from_index(g, s), static_cast<Move>(a)));
+  return geometry::voxel_index(
+      g, geometry::neighbour(geometry::voxel_from_index(g, s), static_cast<Move>(a)));
 }
 
 std::optional<double> FineMdp::terminal_cost(std::size_t s) const {
@@ -165,7 +147,7 @@ std::vector<std::uint8_t> FineMdp::can_reach_goal() const {
     const Voxel vt = geometry::voxel_from_index(g, t);
     for (int a = 0; a < 6; ++a) {
       const auto m = static_cast<Move>(a);
-      const Voxel vp = step_voxel(vt, opposite(m));  // p such that p --m--> t
+      const Voxel vp = geometry::neighbour(vt, opposite(m));  // p such that p --m--> t
       if (!geometry::contains(g, vp)) continue;
       const std::size_t p = geometry::voxel_index(g, vp);
       if (reach[p] || !allowed(p, a)) continue;

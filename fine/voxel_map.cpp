@@ -18,25 +18,6 @@ namespace {
 
 constexpr std::uint8_t bit(Move m) { return static_cast<std::uint8_t>(1U << static_cast<int>(m)); }
 
-/// The voxel one move away in the same cell's index space (may leave the cell's range).
-Voxel step(const Voxel& v, Move m) {
-  switch (m) {
-    case Move::U:
-      return {v.row - 1, v.col, v.level};
-    case Move::D:
-      return {v.row + 1, v.col, v.level};
-    case Move::L:
-      return {v.row, v.col - 1, v.level};
-    case Move::R:
-      return {v.row, v.col + 1, v.level};
-    case Move::A:
-      return {v.row, v.col, v.level + 1};
-    case Move::W:
-      return {v.row, v.col, v.level - 1};
-  }
-  return v;
-}
-
 }  // namespace
 
 std::size_t FineVoxelMap::free_count() const {
@@ -87,7 +68,7 @@ FineVoxelMap build_voxel_map(const FreeSpace& space, const MacroCell& cell) {
     const Voxel v = geometry::voxel_from_index(g, i);
     const Eigen::Vector3d a = geometry::voxel_center_W(g, cell, v);
     for (Move m : {Move::R, Move::D, Move::A}) {
-      const Voxel t = step(v, m);
+      const Voxel t = geometry::neighbour(v, m);
       if (!geometry::contains(g, t)) continue;
       const std::size_t j = geometry::voxel_index(g, t);
       if (map.reasons[j] != 0) continue;
@@ -99,7 +80,7 @@ FineVoxelMap build_voxel_map(const FreeSpace& space, const MacroCell& cell) {
     // 3. Moves across a face into the neighbour cell (its voxel centre is checked as the
     //    segment's end sample).
     for (Move m : {Move::U, Move::D, Move::L, Move::R}) {
-      const Voxel t = step(v, m);
+      const Voxel t = geometry::neighbour(v, m);
       if (geometry::contains(g, t)) continue;
       const MacroCell nb = geometry::neighbour(cell, m);
       if (!geometry::contains(g, nb)) continue;

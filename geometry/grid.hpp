@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <concepts>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -94,6 +95,28 @@ inline Voxel voxel_from_index(const GridSpec& g, std::size_t i) {
 
 /// The neighbour of a macro cell one move away (A/W leave it unchanged); may be off-grid.
 MacroCell neighbour(const MacroCell& c, Move m);
+/// The voxel one move away in the same macro cell's index space (U/D: row ∓1, L/R: col ∓1,
+/// A/W: level ±1); may lie outside the cell's range (check with contains()).
+/// A template only so that a braced call such as neighbour({3, 3}, m) still means the macro cell
+/// (a braced list cannot deduce V); called with a Voxel it is an ordinary function.
+template <std::same_as<Voxel> V>
+Voxel neighbour(const V& v, Move m) {
+  switch (m) {
+    case Move::U:
+      return {v.row - 1, v.col, v.level};
+    case Move::D:
+      return {v.row + 1, v.col, v.level};
+    case Move::L:
+      return {v.row, v.col - 1, v.level};
+    case Move::R:
+      return {v.row, v.col + 1, v.level};
+    case Move::A:
+      return {v.row, v.col, v.level + 1};
+    case Move::W:
+      return {v.row, v.col, v.level - 1};
+  }
+  return v;
+}
 
 /// World-frame corner (x, y) of a macro cell's south-west (min) corner.
 Eigen::Vector2d macro_origin_W(const GridSpec& g, const MacroCell& c);

@@ -17,6 +17,8 @@
 #include <system_error>
 #include <utility>
 
+#include "mission/detail/json_read.hpp"
+
 namespace uavplan::mission {
 namespace {
 
@@ -33,43 +35,9 @@ std::string fmt(double v) {
   return std::string(buf.data(), r.ptr);
 }
 
-std::string fmt_int(std::int64_t v) { return std::to_string(v); }
-
-/// RFC 6901: '~' → "~0", '/' → "~1".
-std::string escape_pointer_token(std::string_view key) {
-  std::string s;
-  for (char ch : key) {
-    if (ch == '~') {
-      s += "~0";
-    } else if (ch == '/') {
-      s += "~1";
-    } else {
-      s += ch;
-    }
-  }
-  return s;
-}
-
-std::string child(const std::string& pointer, std::string_view key) {
-  return pointer + "/" + escape_pointer_token(key);
-}
-std::string child(const std::string& pointer, std::size_t index) {
-  return pointer + "/" + std::to_string(index);
-}
-
-/// What a rejected value was, for the "got ..." part of a message.
-std::string describe(const json& j) {
-  constexpr std::size_t max_chars = 60;
-  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
-    return "a number outside the range of a double";
-  }
-  std::string text = j.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() <= max_chars) return text;
-  if (j.is_string()) return text.substr(0, max_chars - 4) + "...\"";
-  if (j.is_object()) return "an object with " + std::to_string(j.size()) + " fields";
-  if (j.is_array()) return "an array of " + std::to_string(j.size()) + " elements";
-  return text.substr(0, max_chars) + "...";
-}
+using detail::child;
+using detail::describe;
+using detail::escape_pointer_token;
 
 struct Range {
   double lo;
@@ -117,14 +85,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 // ---------------------------------------------------------------------------------------------
 // The reader
 
-class Reader {
+class Reader : public detail::JsonReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-    throw InputError(file_, pointer, message);
-  }
-  const std::string& file() const { return file_; }
+  using JsonReader::JsonReader;
 
   /// An object with a fixed set of known keys. Unknown keys are rejected on construction.
   class Obj {
@@ -193,24 +156,6 @@ class Reader {
     return v;
   }
 
-  std::int64_t integer(const json& j, const std::string& pointer, std::int64_t lo,
-                       std::int64_t hi) const {
-    const std::string expect = "expected an integer in [" + fmt_int(lo) + ", " + fmt_int(hi) + "]";
-    if (j.is_number_unsigned()) {
-      const auto u = j.get<std::uint64_t>();
-      if (u > static_cast<std::uint64_t>(hi)) fail(pointer, expect + ", got " + describe(j));
-      const auto v = static_cast<std::int64_t>(u);
-      if (v < lo) fail(pointer, expect + ", got " + describe(j));
-      return v;
-    }
-    if (j.is_number_integer()) {
-      const auto v = j.get<std::int64_t>();
-      if (v < lo || v > hi) fail(pointer, expect + ", got " + describe(j));
-      return v;
-    }
-    fail(pointer, expect + ", got " + describe(j));
-  }
-
   std::string string(const json& j, const std::string& pointer, std::size_t max_bytes) const {
     const std::string expect =
         "expected a non-empty string of at most " + std::to_string(max_bytes) + " bytes";
@@ -255,9 +200,6 @@ class Reader {
     }
     return j;
   }
-
- private:
-  std::string file_;
 };
 
 using Obj = Reader::Obj;

@@ -6,7 +6,7 @@
 // and duplicate keys are errors (the nearest known name is suggested), sizes are bounded before
 // anything is allocated, cells must lie inside the grid, and a named `octomap` file must exist
 // (relative paths are resolved against the mission file's folder). nlohmann-json is private to
-// mission_io.cpp.
+// mission_io.cpp and mission/detail/json_read (the getters shared with plan/plan_io.cpp).
 #pragma once
 
 #include <cstddef>

@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "mission/detail/json_read.hpp"
+
 namespace uavplan::plan {
 namespace {
 
@@ -64,40 +66,12 @@ std::string idx(const char* base, std::size_t i, const char* field) {
 // ---------------------------------------------------------------------------------------------
 // Reader helpers: every failure is an InputError(file, pointer, expectation).
 
-std::string describe(const json& j) {
-  constexpr std::size_t max_chars = 60;
-  std::string text = j.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() <= max_chars) return text;
-  if (j.is_string()) return text.substr(0, max_chars - 4) + "...\"";
-  if (j.is_object()) return "an object with " + std::to_string(j.size()) + " fields";
-  if (j.is_array()) return "an array of " + std::to_string(j.size()) + " elements";
-  return text.substr(0, max_chars) + "...";
-}
+using mission::detail::child;
+using mission::detail::describe;
 
-std::string child(const std::string& pointer, const std::string& key) {
-  std::string escaped;
-  for (char ch : key) {
-    if (ch == '~') {
-      escaped += "~0";
-    } else if (ch == '/') {
-      escaped += "~1";
-    } else {
-      escaped += ch;
-    }
-  }
-  return pointer + "/" + escaped;
-}
-std::string child(const std::string& pointer, std::size_t i) {
-  return pointer + "/" + std::to_string(i);
-}
-
-class Reader {
+class Reader : public mission::detail::JsonReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-    throw mission::InputError(file_, pointer, message);
-  }
+  using JsonReader::JsonReader;
 
   const json& object(const json& j, const std::string& pointer) const {
     if (!j.is_object()) fail(pointer, "expected an object, got " + describe(j));
@@ -123,24 +97,6 @@ class Reader {
       fail(pointer, "expected a number, got a number outside the range of a double");
     return v;
   }
-  std::int64_t integer(const json& j, const std::string& pointer, std::int64_t lo,
-                       std::int64_t hi) const {
-    const std::string expect =
-        "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (j.is_number_unsigned()) {
-      const auto u = j.get<std::uint64_t>();
-      if (u > static_cast<std::uint64_t>(hi)) fail(pointer, expect + ", got " + describe(j));
-      const auto v = static_cast<std::int64_t>(u);
-      if (v < lo) fail(pointer, expect + ", got " + describe(j));
-      return v;
-    }
-    if (j.is_number_integer()) {
-      const auto v = j.get<std::int64_t>();
-      if (v < lo || v > hi) fail(pointer, expect + ", got " + describe(j));
-      return v;
-    }
-    fail(pointer, expect + ", got " + describe(j));
-  }
   std::uint64_t unsigned_integer(const json& j, const std::string& pointer) const {
     if (!j.is_number_unsigned()) {
       fail(pointer, "expected an integer in [0, 18446744073709551615], got " + describe(j));
@@ -159,9 +115,6 @@ class Reader {
     if (!j.is_string()) fail(pointer, "expected a string, got " + describe(j));
     return j.get<std::string>();
   }
-
- private:
-  std::string file_;
 };
 
 RouteStep read_route_step(const Reader& r, const json& j, const std::string& p) {
@@ -438,6 +391,11 @@ Plan parse_plan(std::string_view json_text, const std::filesystem::path& source_
     }
     r.fail("", "not valid JSON (line " + std::to_string(line) + ", column " + std::to_string(col) +
                    ")");
+  } catch (const json::exception& e) {
+    // nlohmann refuses numbers beyond a double's range (out_of_range 406, "1e400") while lexing.
+    std::string what = e.what();  // "[json.exception.out_of_range.406] number overflow ..."
+    if (const auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+    r.fail("", "not a valid plan: " + what);
   }
   return read_document(r, doc);
 }

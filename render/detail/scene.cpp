@@ -10,6 +10,15 @@
 
 namespace uavplan::render::detail {
 
+namespace {
+
+/// The angle of corner i of a regular n-gon (radians), for the cylinder walls and discs.
+float fan_angle(int i, int n) {
+  return 2.0f * static_cast<float>(M_PI) * static_cast<float>(i) / static_cast<float>(n);
+}
+
+}  // namespace
+
 float shade_factor(const Eigen::Vector3f& n) {
   // Light from the south-west, 55° above the horizon: tops bright, south/west walls lit,
   // north/east walls in the shade, so that boxes read as boxes from both cameras.
@@ -57,10 +66,8 @@ void Scene::add_box(std::vector<Vertex>& to, const Eigen::Vector3f& lo, const Ei
 void Scene::add_cylinder(std::vector<Vertex>& to, const Eigen::Vector2f& c, float radius, float z0,
                          float z1, int n, Rgba color, bool cap) {
   for (int i = 0; i < n; ++i) {
-    const float a0 =
-        2.0f * static_cast<float>(M_PI) * static_cast<float>(i) / static_cast<float>(n);
-    const float a1 =
-        2.0f * static_cast<float>(M_PI) * static_cast<float>(i + 1) / static_cast<float>(n);
+    const float a0 = fan_angle(i, n);
+    const float a1 = fan_angle(i + 1, n);
     const Eigen::Vector2f p0 = c + radius * Eigen::Vector2f(std::cos(a0), std::sin(a0));
     const Eigen::Vector2f p1 = c + radius * Eigen::Vector2f(std::cos(a1), std::sin(a1));
     const float am = 0.5f * (a0 + a1);
@@ -76,10 +83,8 @@ void Scene::add_cylinder(std::vector<Vertex>& to, const Eigen::Vector2f& c, floa
 void Scene::add_disc(std::vector<Vertex>& to, const Eigen::Vector2f& c, float radius, float z,
                      int n, Rgba color) {
   for (int i = 0; i < n; ++i) {
-    const float a0 =
-        2.0f * static_cast<float>(M_PI) * static_cast<float>(i) / static_cast<float>(n);
-    const float a1 =
-        2.0f * static_cast<float>(M_PI) * static_cast<float>(i + 1) / static_cast<float>(n);
+    const float a0 = fan_angle(i, n);
+    const float a1 = fan_angle(i + 1, n);
     add_triangle(to, {c.x(), c.y(), z},
                  {c.x() + radius * std::cos(a0), c.y() + radius * std::sin(a0), z},
                  {c.x() + radius * std::cos(a1), c.y() + radius * std::sin(a1), z}, color);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "tests/app/cli_support.hpp"
 #include "tests/mission/test_support.hpp"
 #include "tests/planner/planner_fixtures.hpp"
 
@@ -24,23 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using uavplan::testing::CliResult;
+using uavplan::testing::run;
 using uavplan::testing::TempDir;
-
-struct CliResult {
-  int code{-1};
-  std::string out, err;
-};
-
-CliResult run(const std::vector<std::string>& args) {
-  std::vector<const char*> argv{"uavplan"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  CliResult r;
-  r.code = uavplan::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);

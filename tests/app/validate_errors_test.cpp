@@ -12,29 +12,16 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "tests/app/cli_support.hpp"
 #include "tests/mission/test_support.hpp"
 
 namespace {
 
 using nlohmann::json;
 using uavplan::testing::spec_example;
+using uavplan::testing::CliResult;
+using uavplan::testing::run;
 using uavplan::testing::TempDir;
-
-struct CliResult {
-  int code{-1};
-  std::string out, err;
-};
-
-CliResult run(const std::vector<std::string>& args) {
-  std::vector<const char*> argv{"uavplan"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  CliResult r;
-  r.code = uavplan::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
 
 /// A mutation of SPEC's example mission, or raw text.
 struct Case {

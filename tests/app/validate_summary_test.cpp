@@ -12,28 +12,17 @@
 #include "app/commands.hpp"
 #include "channel/channel.hpp"
 #include "mission/mission_io.hpp"
+#include "tests/app/cli_support.hpp"
 #include "tests/mission/test_support.hpp"
 
 namespace {
 
 using nlohmann::json;
 using uavplan::testing::spec_example;
+using uavplan::testing::CliResult;
 using uavplan::testing::TempDir;
 
-struct CliResult {
-  int code{-1};
-  std::string out, err;
-};
-
-CliResult validate(const std::string& file) {
-  const char* argv[] = {"uavplan", "validate", file.c_str()};
-  std::ostringstream out, err;
-  CliResult r;
-  r.code = uavplan::app::run_cli(3, argv, out, err);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
+CliResult validate(const std::string& file) { return uavplan::testing::run({"validate", file}); }
 
 bool has_line(const std::string& text, const std::string& line) {
   std::istringstream in(text);

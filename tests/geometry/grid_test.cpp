@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 namespace uavplan::geometry {
 namespace {
 
@@ -51,6 +53,32 @@ TEST(Grid, MovesAndLetters) {
   EXPECT_FALSE(move_from_letter('X').has_value());
   EXPECT_EQ(neighbour({3, 3}, Move::U), (MacroCell{2, 3}));
   EXPECT_EQ(neighbour({3, 3}, Move::R), (MacroCell{3, 4}));
+}
+
+TEST(Grid, VoxelNeighbourMovesOneIndexAndMayLeaveTheCell) {
+  const Voxel v{2, 5, 1};
+  EXPECT_EQ(neighbour(v, Move::U), (Voxel{1, 5, 1}));  // row − 1
+  EXPECT_EQ(neighbour(v, Move::D), (Voxel{3, 5, 1}));  // row + 1
+  EXPECT_EQ(neighbour(v, Move::L), (Voxel{2, 4, 1}));  // col − 1
+  EXPECT_EQ(neighbour(v, Move::R), (Voxel{2, 6, 1}));  // col + 1
+  EXPECT_EQ(neighbour(v, Move::A), (Voxel{2, 5, 2}));  // one altitude level up
+  EXPECT_EQ(neighbour(v, Move::W), (Voxel{2, 5, 0}));  // one level down
+  // Each move is undone by its opposite.
+  const std::pair<Move, Move> pairs[] = {
+      {Move::U, Move::D}, {Move::L, Move::R}, {Move::A, Move::W}};
+  for (const auto& [m, back] : pairs) {
+    EXPECT_EQ(neighbour(neighbour(v, m), back), v);
+    EXPECT_EQ(neighbour(neighbour(v, back), m), v);
+  }
+  // No range check: from the corner voxel, U, L and W leave the cell (contains() says so).
+  const GridSpec g;  // 20×20 fine cells, 5 levels
+  const Voxel corner{0, 0, 0};
+  EXPECT_TRUE(contains(g, corner));
+  EXPECT_EQ(neighbour(corner, Move::U), (Voxel{-1, 0, 0}));
+  EXPECT_FALSE(contains(g, neighbour(corner, Move::U)));
+  EXPECT_FALSE(contains(g, neighbour(corner, Move::L)));
+  EXPECT_FALSE(contains(g, neighbour(corner, Move::W)));
+  EXPECT_TRUE(contains(g, neighbour(corner, Move::A)));
 }
 
 }  // namespace

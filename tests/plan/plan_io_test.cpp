@@ -19,17 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-/// A fresh, empty folder per test under the build tree.
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path d = fs::path(UAVPLAN_BINARY_DIR) / "tests-plan-tmp" /
-               (std::string(info->test_suite_name()) + "." + info->name() + "." +
-                std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::scratch_dir;
 
 std::string slurp(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -209,6 +199,12 @@ std::string edited(const std::string& from, const std::string& to) {
 }
 
 TEST(PlanIo, ReadErrorsNameThePointer) {
+  {
+    // A number beyond a double's range is refused while parsing: an InputError, not a crash.
+    const auto e = error_of(edited("\"battery\": 0.785, \"event\"", "\"battery\": 1e400, \"event\""));
+    EXPECT_EQ(e.pointer(), "");
+    EXPECT_EQ(e.message(), "not a valid plan: number overflow parsing '1e400'");
+  }
   {
     const auto e =
         error_of(edited("\"battery\": 0.785, \"event\"", "\"battery\": \"abc\", \"event\""));

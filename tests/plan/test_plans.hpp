@@ -1,11 +1,30 @@
-// Hand-built mission and plans shared by the plan tests. Every number of the valid plan is
-// computed by hand in the comments (energy model of SPEC "Models").
+// Hand-built mission and plans shared by the plan tests, and a scratch folder per test. Every
+// number of the valid plan is computed by hand in the comments (energy model of SPEC "Models").
 #pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
 
 #include "mission/mission.hpp"
 #include "plan/plan.hpp"
 
 namespace uavplan::plan::testing {
+
+/// A fresh, empty folder per test under the build tree
+/// (tests-plan-tmp/SUITE.TEST.PID; removed and re-created on each call).
+inline std::filesystem::path scratch_dir() {
+  namespace fs = std::filesystem;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path d = fs::path(UAVPLAN_BINARY_DIR) / "tests-plan-tmp" /
+               (std::string(info->test_suite_name()) + "." + info->name() + "." +
+                std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
 
 /// 3×3 macro cells of 100 m, fine 4×4 × {10, 20} m (fine cells 25 m; pads [25, 75) m from the
 /// cell's corner on both axes). Start [0,0], destination [2,2], power station [0,2], no-fly cell

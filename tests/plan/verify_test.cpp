@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing::scratch_dir;
 using testing::small_coarse_plan;
 using testing::small_mission;
 using testing::small_plan;
@@ -385,16 +386,6 @@ TEST(Verify, PadSegmentCoverageOption) {
   o.check_pad_segment_coverage = false;
   const VerifyReport lenient = verify_plan(m, small_plan(), o);
   EXPECT_TRUE(lenient.ok()) << format_report(lenient);
-}
-
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path d = fs::path(UAVPLAN_BINARY_DIR) / "tests-plan-tmp" /
-               (std::string(info->test_suite_name()) + "." + info->name() + "." +
-                std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 TEST(Verify, OctomapClearance) {
