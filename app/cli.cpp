@@ -45,6 +45,26 @@ CLI::App* add_verify(CLI::App& app, VerifyCliOptions& o) {
       "verify", "Check a plan against its mission independently of the planner (exit 1 on violations)");
   sub->add_option("MISSION", o.mission, "mission JSON file")->required();
   sub->add_option("PLAN", o.plan, "plan JSON file")->required();
+  sub->add_option("--from-time", o.from_time_s,
+                  "check space (zones, clearance, coverage) only from this time on (s; re-planned plans)");
+  sub->add_option("--until-time", o.until_time_s,
+                  "check space only up to this time (s; the flown part of a re-planned plan)");
+  return sub;
+}
+
+CLI::App* add_replan(CLI::App& app, ReplanCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "replan", "Re-plan a plan from the UAV's state at time T on a changed map (docs/replan.md)");
+  sub->add_option("MISSION", o.mission, "mission JSON file the plan was made for")->required();
+  sub->add_option("PLAN", o.plan, "plan JSON file (feasible, with a trajectory)")->required();
+  sub->add_option("UPDATE", o.update, "update JSON file: stations moved/removed/added, zones, cells, boxes")
+      ->required();
+  sub->add_option("--at-time", o.at_time_s, "time T of the change, in [0, end of the plan] s")->required();
+  sub->add_option("-o,--output", o.output, "write the new plan here (atomically); default: stdout");
+  sub->add_option("--images", o.images, "also render the new plan on the updated mission into DIR");
+  sub->add_option("--threads", o.threads, "worker threads (0 = all cores; the plan does not depend on it)");
+  sub->add_flag("--cold", o.cold, "do not warm-start the coarse learner (for comparison)");
+  sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }
 
@@ -86,6 +106,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CLI::App* plan_cmd = add_plan(app, plan);
   VerifyCliOptions verify;
   CLI::App* verify_cmd = add_verify(app, verify);
+  ReplanCliOptions replan;
+  CLI::App* replan_cmd = add_replan(app, replan);
   RenderCliOptions render;
   CLI::App* render_cmd = add_render(app, render);
   SweepCliOptions sweep;
@@ -121,6 +143,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (validate_cmd->parsed()) return cmd_validate(validate, out, err);
     if (plan_cmd->parsed()) return cmd_plan(plan, out, err);
     if (verify_cmd->parsed()) return cmd_verify(verify, out, err);
+    if (replan_cmd->parsed()) return cmd_replan(replan, out, err);
     if (render_cmd->parsed()) return cmd_render(render, out, err);
     if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
   } catch (const mission::InputError& e) {

@@ -1,5 +1,6 @@
 // `uavplan plan`: the product's main job (SPEC "Command line"), and `uavplan verify`.
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -112,7 +113,16 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
 int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& /*err*/) {
   const mission::Mission m = mission::read_mission(o.mission);
   const plan::Plan p = plan::read_plan(o.plan);
-  const plan::VerifyReport rep = plan::verify_plan(m, p);
+  plan::VerifyOptions vo;
+  vo.from_time_s = o.from_time_s;
+  vo.until_time_s = o.until_time_s;
+  if ((o.from_time_s && !std::isfinite(*o.from_time_s)) ||
+      (o.until_time_s && !std::isfinite(*o.until_time_s)) ||
+      (o.from_time_s && o.until_time_s && *o.from_time_s > *o.until_time_s)) {
+    throw mission::InputError("--from-time/--until-time", "",
+                              "expected finite times with --from-time <= --until-time");
+  }
+  const plan::VerifyReport rep = plan::verify_plan(m, p, vo);
   out << plan::format_report(rep);
   return rep.ok() ? kExitOk : kExitInfeasible;
 }

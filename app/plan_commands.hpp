@@ -28,12 +28,33 @@ struct PlanOptions {
 /// Plans; writes the plan (atomically) even when infeasible. 0 feasible, 1 infeasible.
 int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err);
 
-/// `uavplan verify MISSION PLAN`: 0 when the plan honours the mission, 1 with violations.
+/// `uavplan verify MISSION PLAN [--from-time T] [--until-time T]`: 0 when the plan honours the
+/// mission, 1 with violations. The window limits the space checks (re-planned plans,
+/// docs/replan.md; plan::VerifyOptions::from_time_s / until_time_s).
 struct VerifyCliOptions {
   std::filesystem::path mission;
   std::filesystem::path plan;
+  std::optional<double> from_time_s;
+  std::optional<double> until_time_s;
 };
 int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& err);
+
+/// `uavplan replan MISSION PLAN UPDATE --at-time T [-o NEW_PLAN] [--images DIR] [--threads N]
+/// [--cold] [--quiet]` (docs/replan.md): re-plans PLAN from the UAV's state at T on the mission
+/// changed by UPDATE. 0 feasible, 1 infeasible, 2 bad input (T outside the plan, an infeasible or
+/// coarse-only plan, a plan of another mission, a bad update).
+struct ReplanCliOptions {
+  std::filesystem::path mission;
+  std::filesystem::path plan;
+  std::filesystem::path update;
+  double at_time_s{0.0};
+  std::optional<std::filesystem::path> output;  ///< none: the new plan goes to stdout
+  std::optional<std::filesystem::path> images;  ///< render the updated mission's images there
+  unsigned threads{0};
+  bool cold{false};  ///< no warm start (for comparison)
+  bool quiet{false};
+};
+int cmd_replan(const ReplanCliOptions& o, std::ostream& out, std::ostream& err);
 
 /// `uavplan render MISSION PLAN -o DIR`.
 struct RenderCliOptions {

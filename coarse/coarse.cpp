@@ -1,6 +1,8 @@
 // coarse/coarse — dispatch to the configured coarse method.
 #include "coarse/coarse.hpp"
 
+#include <stdexcept>
+
 namespace uavplan::coarse {
 
 const char* to_string(Method m) {
@@ -19,23 +21,38 @@ CoarseResult plan_coarse(const MacroMap& map, const CoarseParams& params) {
   CoarseResult res;
   switch (params.method) {
     case Method::paper: {
+      if (params.start_cell || params.start_battery < 1.0) {
+        throw std::invalid_argument(
+            "coarse::plan_coarse: the paper learner starts at the map's start with a full battery");
+      }
       PaperResult r = plan_paper(map, params.paper);
       res.route = std::move(r.route);
       res.policy = std::move(r.policy);
       res.deltas = std::move(r.learning.deltas);
       res.episodes_run = r.learning.episodes_run;
+      res.q = std::move(r.learning.q);
       break;
     }
     case Method::energy: {
-      EnergyResult r = plan_energy(map, params.energy);
+      EnergyParams ep = params.energy;
+      if (params.start_cell || params.start_battery < 1.0) {
+        ep.model.start_cell = params.start_cell;
+        ep.model.start_battery = params.start_battery;
+      }
+      EnergyResult r = plan_energy(map, ep);
       res.route = std::move(r.route);
       res.policy = std::move(r.policy);
       res.deltas = std::move(r.learning.deltas);
       res.episodes_run = r.learning.episodes_run;
+      res.q = std::move(r.learning.q);
+      res.energy_quantum = r.quantum;
       break;
     }
     case Method::exact: {
-      res.route = solve_exact(map);
+      res.route = params.start_cell || params.start_battery < 1.0
+                      ? solve_exact_from(map, params.start_cell.value_or(map.start()),
+                                         params.start_battery)
+                      : solve_exact(map);
       if (params.exact_policy) res.policy = exact_policy(map);
       break;
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct CoarseParams {
   /// Compute exact_policy (one solve per cell) for the exact method. The lead may switch it off
   /// on very large maps; policy is then empty.
   bool exact_policy{true};
+  /// Re-planning from a mid-flight state (planner/replan.hpp): plan from this cell, leaving it
+  /// with `start_battery`, instead of from the map's start with a full battery. Supported by the
+  /// energy learner (copied into energy.model) and the exact solver (solve_exact_from); the paper
+  /// learner always starts at the map's start (std::invalid_argument when it is set).
+  std::optional<Cell> start_cell{};
+  double start_battery{1.0};
 };
 
 struct CoarseResult {
@@ -30,6 +37,10 @@ struct CoarseResult {
   std::vector<std::string> policy;  ///< one string per row (U D L R X *; '-' unreachable, exact)
   std::vector<double> deltas;       ///< learners only (Fig. 3)
   std::int64_t episodes_run{0};
+  /// Learners: the final Q table (row-major [s·actions + a]) — the warm start of a later re-plan
+  /// (EnergyParams::warm_q / QLearningParams::initial_q); with the energy method's quantum.
+  std::vector<double> q;
+  double energy_quantum{0.0};  ///< energy method: battery quantum used (full batteries)
 };
 
 /// Seeds come from params.paper.learning.seed / params.energy.learning.seed.

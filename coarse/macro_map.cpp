@@ -328,6 +328,14 @@ std::optional<Move> move_between(Cell a, Cell b) {
 
 Route simulate_route(const MacroMap& map, const std::vector<Cell>& cells,
                      const std::vector<bool>& recharge_at) {
+  return simulate_route_from(map, cells, 1.0, recharge_at, /*from_map_start=*/true);
+}
+
+Route simulate_route_from(const MacroMap& map, const std::vector<Cell>& cells, double battery0,
+                          const std::vector<bool>& recharge_at, bool from_map_start) {
+  if (!(battery0 >= 0.0 && battery0 <= 1.0)) {
+    throw std::invalid_argument("coarse::simulate_route_from: battery must be in [0, 1]");
+  }
   Route route;
   if (!recharge_at.empty() && recharge_at.size() != cells.size()) {
     throw std::invalid_argument(
@@ -340,14 +348,23 @@ Route simulate_route(const MacroMap& map, const std::vector<Cell>& cells,
   }
   const double floor_b = map.min_battery() - kBatteryTol;
   std::string reason;
-  double battery = 1.0;  // eq. 5: e(S) = E_max
-  route.steps.push_back({cells.front(), 1.0, false});
-  if (!recharge_at.empty() && recharge_at.front() && map.is_power_station(cells.front())) {
+  double battery = battery0;  // eq. 5: e(S) = E_max from the map's start
+  route.steps.push_back({cells.front(), battery0, false});
+  route.min_battery = std::min(route.min_battery, battery0);
+  const bool front_ps = map.is_power_station(cells.front());
+  // A re-planned start at a power station below full: recharge there when asked to, or for free
+  // when recharge_s = 0 (the convention above).
+  const bool front_recharge =
+      front_ps && (recharge_at.empty() ? (battery0 < 1.0 - kBatteryTol && map.recharge_s() == 0.0 &&
+                                          cells.size() > 1)
+                                       : static_cast<bool>(recharge_at.front()));
+  if (front_recharge) {
     route.steps.front().recharge = true;
     route.time_s += map.recharge_s();
     ++route.recharges;
+    battery = 1.0;
   }
-  if (!(cells.front() == map.start()) && reason.empty()) {
+  if (from_map_start && !(cells.front() == map.start()) && reason.empty()) {
     reason = "route does not begin at the start " + to_string(map.start());
   }
   for (std::size_t i = 1; i < cells.size(); ++i) {

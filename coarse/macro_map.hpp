@@ -197,4 +197,12 @@ struct Route {
 Route simulate_route(const MacroMap& map, const std::vector<Cell>& cells,
                      const std::vector<bool>& recharge_at = {});
 
+/// The same accounting from a mid-flight state (re-planning, planner/replan.hpp): the first cell
+/// is left with `battery0` (recorded as its step's battery; at a power station a recharge per the
+/// convention above refills it), and with from_map_start = false the route may begin anywhere.
+/// simulate_route(map, cells, r) == simulate_route_from(map, cells, 1.0, r, true). Throws
+/// std::invalid_argument for battery0 ∉ [0, 1] (and what simulate_route throws).
+Route simulate_route_from(const MacroMap& map, const std::vector<Cell>& cells, double battery0,
+                          const std::vector<bool>& recharge_at = {}, bool from_map_start = false);
+
 }  // namespace uavplan::coarse

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -125,6 +126,12 @@ struct EnergyModelParams {
   /// the optimal policy never prefers crashing to a feasible route.
   double empty_penalty_s{0.0};
   EnergyInit init{EnergyInit::heuristic};
+  /// Where episodes start (re-planning, planner/replan.hpp): a cell other than the map's start,
+  /// with `start_battery` on leaving it. Empty = the map's start, full (paper eq. 5). The start
+  /// battery is rounded DOWN to quanta above min_battery (conservative); at a power station with
+  /// recharge_s = 0 the battery is full (the free recharge happens on the spot).
+  std::optional<Cell> start_cell{};
+  double start_battery{1.0};  ///< full batteries, in [0, 1]
 };
 
 /// The energy-aware model: state = (cell, battery quanta). Actions 0–3 = U D L R; action 4 =
@@ -136,12 +143,13 @@ class EnergyMdp final : public Model {
  public:
   static constexpr int kRecharge = 4;
   /// Throws std::invalid_argument when quantum < 0 or not finite, it gives more than 2^20
-  /// battery levels, or cells × levels exceeds 2^27 states. (B = 0 is allowed: every move
+  /// battery levels, cells × levels exceeds 2^27 states, start_cell lies outside the grid or
+  /// start_battery ∉ [0, 1]. (B = 0 is allowed: every move
   /// crashes.) Keeps a pointer to `map`: the map must outlive the model.
   explicit EnergyMdp(const MacroMap& map, const EnergyModelParams& params = {});
   int num_states() const override { return map_->num_cells() * (levels_ + 1); }
   int num_actions() const override { return kNumMoves + 1; }
-  int start_state() const override { return state(map_->start(), levels_); }
+  int start_state() const override { return start_; }
   bool terminal(int s) const override;
   bool allowed(int s, int a) const override;
   double initial_q(int s, int a) const override;
@@ -166,6 +174,7 @@ class EnergyMdp final : public Model {
   double quantum_{0.0};
   int levels_{0};
   double penalty_s_{0.0};
+  int start_{0};
   std::vector<int> quanta_;          ///< per (cell, move)
   std::vector<double> heuristic_s_;  ///< battery-free shortest time to the destination per cell
   std::vector<double> need_;         ///< quanta needed on leaving a cell (detail::battery_need)

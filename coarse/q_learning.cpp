@@ -108,10 +108,22 @@ QLearningResult q_learning(const Model& model, const QLearningParams& p) {
   res.num_actions = A;
   const auto SA = static_cast<std::size_t>(S) * static_cast<std::size_t>(A);
   res.q.assign(SA, 0.0);
-  for (int s = 0; s < S; ++s) {
+  for (int s = 0; s < S && p.initial_q.empty(); ++s) {
     if (model.terminal(s)) continue;  // terminal Q ≡ 0: "the value of the terminal state is 0"
     for (int a = 0; a < A; ++a) {
       if (model.allowed(s, a)) res.q[static_cast<std::size_t>(s) * A + a] = model.initial_q(s, a);
+    }
+  }
+  if (!p.initial_q.empty()) {  // warm start: the given table instead of the model's values
+    check(p.initial_q.size() == SA, "initial_q must hold num_states·num_actions values");
+    for (int s = 0; s < S; ++s) {
+      if (model.terminal(s)) continue;
+      for (int a = 0; a < A; ++a) {
+        const std::size_t sa = static_cast<std::size_t>(s) * A + a;
+        if (!model.allowed(s, a)) continue;
+        check(std::isfinite(p.initial_q[sa]), "initial_q must be finite");
+        res.q[sa] = p.initial_q[sa];
+      }
     }
   }
   std::vector<std::uint32_t> count(SA, 0);  // update_counts_sa
@@ -292,6 +304,27 @@ EnergyResult plan_energy(const MacroMap& map, const EnergyParams& params) {
   // The model's own backward bound proves "no route" without learning (every episode would end
   // in a crash and LRTA* would have to raise the values of the whole state space to the penalty).
   if (!mdp.can_finish(mdp.start_state())) lp.episodes = 0;
+  if (!params.warm_q.empty()) {
+    const std::size_t SA =
+        static_cast<std::size_t>(mdp.num_states()) * static_cast<std::size_t>(mdp.num_actions());
+    if (params.warm_q.size() != SA) {
+      throw std::invalid_argument(
+          "coarse::plan_energy: warm_q must hold num_states·num_actions values (same grid and "
+          "battery quantum as the solve it comes from)");
+    }
+    lp.initial_q.assign(SA, 0.0);
+    for (int s = 0; s < mdp.num_states(); ++s) {
+      if (mdp.terminal(s)) continue;
+      for (int a = 0; a < mdp.num_actions(); ++a) {
+        if (!mdp.allowed(s, a)) continue;
+        const std::size_t sa =
+            static_cast<std::size_t>(s) * static_cast<std::size_t>(mdp.num_actions()) +
+            static_cast<std::size_t>(a);
+        // Capped by the admissible initial value: never less informed than a cold start.
+        lp.initial_q[sa] = std::min(params.warm_q[sa], mdp.initial_q(s, a));
+      }
+    }
+  }
   res.learning = q_learning(mdp, lp);
   const Rollout ro = greedy_rollout(mdp, res.learning, 4LL * mdp.num_states());
   // States → cells; a recharge action keeps the cell and marks it.
@@ -306,8 +339,16 @@ EnergyResult plan_energy(const MacroMap& map, const EnergyParams& params) {
     cells.push_back(c);
     recharge.push_back(false);
   }
-  res.route =
-      map.recharge_s() > 0.0 ? simulate_route(map, cells, recharge) : simulate_route(map, cells);
+  if (params.model.start_cell || params.model.start_battery < 1.0) {
+    // Re-planning from a mid-flight state: the model's start battery (in quanta) was rounded
+    // down, the accounting uses the real one.
+    res.route = map.recharge_s() > 0.0
+                    ? simulate_route_from(map, cells, params.model.start_battery, recharge)
+                    : simulate_route_from(map, cells, params.model.start_battery);
+  } else {
+    res.route =
+        map.recharge_s() > 0.0 ? simulate_route(map, cells, recharge) : simulate_route(map, cells);
+  }
   res.route.loop = ro.loop;
   if (!ro.terminal) {
     res.route.feasible = false;

@@ -64,6 +64,12 @@ struct QLearningParams {
   double quiet_tolerance{0.0};
   ConvergenceParams convergence;
   std::uint64_t seed{1};
+  /// Warm start (re-planning, planner/replan.hpp): Q(s, a) row-major [s·num_actions + a] to
+  /// start from instead of model.initial_q, e.g. the table of an earlier solve of the same state
+  /// space on a map that has changed since. Empty = cold start. Terminal states stay 0 and masked
+  /// actions are ignored. Must hold num_states·num_actions finite values (else
+  /// std::invalid_argument).
+  std::vector<double> initial_q{};
 };
 
 /// What the learner produced.
@@ -165,7 +171,15 @@ struct EnergyParams {
       .quiet_tolerance = 0.0,
       .convergence = {},
       .seed = 1,
+      .initial_q = {},
   };
+  /// Warm start of the energy learner (re-planning): the Q table of an earlier solve on the same
+  /// grid with the same battery quantum (set model.quantum to that solve's quantum). Every entry
+  /// is capped by this model's own admissible initial value, min(warm, initial_q): where the map
+  /// only got worse (moves closed, costs up) the warm table is still an upper bound on Q*, so the
+  /// "quiet episode" stop keeps proving optimality; where it got better the learner may keep a
+  /// feasible but longer route (docs/replan.md). Empty = cold start.
+  std::vector<double> warm_q{};
 };
 
 /// The energy method's answer.

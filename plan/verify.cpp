@@ -232,6 +232,26 @@ class Verifier {
 
   bool is_ps(const MacroCell& c) const { return m_.is_power_station(c); }
 
+  bool windowed() const { return o_.from_time_s.has_value() || o_.until_time_s.has_value(); }
+  // Inside the time window, with the same slack as the time checks.
+  bool after_from(double t) const {
+    return !o_.from_time_s || t >= *o_.from_time_s - o_.time_rel_tol * (1.0 + std::abs(t));
+  }
+  bool before_until(double t) const {
+    return !o_.until_time_s || t <= *o_.until_time_s + o_.time_rel_tol * (1.0 + std::abs(t));
+  }
+  // Route no-fly test under a window: only cells that a waypoint in the window (by its t_s)
+  // lies in; coarse-only plans have no trajectory and keep the test.
+  bool cell_in_window(const MacroCell& c) const {
+    if (!windowed() || p_.trajectory.empty() || p_.coarse_only) return true;
+    for (const Waypoint& w : p_.trajectory) {
+      if (!after_from(w.t_s) || !before_until(w.t_s)) continue;
+      const auto wc = detail::macro_cell_at(g_, w.position_m.x(), w.position_m.y());
+      if (wc && *wc == c) return true;
+    }
+    return false;
+  }
+
   // --- route -----------------------------------------------------------------------------
 
   void check_route() {
@@ -277,7 +297,7 @@ class Verifier {
                                                  cell_text(c) + ", which are not 4-adjacent");
         }
       }
-      if (no_fly_[geometry::macro_index(g_, c)] != 0) {
+      if (no_fly_[geometry::macro_index(g_, c)] != 0 && cell_in_window(c)) {
         at(ViolationKind::route_no_fly, "route enters no-fly cell " + cell_text(c));
       }
       if (route[i].recharge && !is_ps(c)) {
@@ -592,6 +612,7 @@ class Verifier {
         pad_exempt && n >= 2 && w[n - 1].event == WaypointEvent::land && vertical(n - 2);
     std::vector<PointFailure> fails;
     for (std::size_t i = 0; i < n; ++i) {
+      if (!after_from(t_c[i]) || !before_until(t_c[i])) continue;  // outside the time window
       const Vec3& p = w[i].position_m;
       const bool skip = (i == 0 && first_pad_seg) || (i + 1 == n && last_pad_seg);
       fails.clear();
@@ -603,6 +624,7 @@ class Verifier {
       const Vec3& a = w[i].position_m;
       const Vec3& b = w[i + 1].position_m;
       if (!a.allFinite() || !b.allFinite()) continue;  // reported at the waypoint
+      if (!after_from(leave_t[i]) || !before_until(t_c[i + 1])) continue;  // outside the window
       const double len = (b - a).norm();
       const auto parts = static_cast<long>(std::ceil(len / o_.sample_step_m));
       if (parts <= 1) continue;  // no interior sample: both ends were tested above
@@ -724,6 +746,12 @@ VerifyReport verify_plan(const mission::Mission& mission, const Plan& plan,
       !non_negative(options.distance_rel_tol) || !non_negative(options.position_tol_m) ||
       !non_negative(options.coverage_tol_db)) {
     throw std::invalid_argument("verify_plan: tolerances must be finite and >= 0");
+  }
+  if ((options.from_time_s && !std::isfinite(*options.from_time_s)) ||
+      (options.until_time_s && !std::isfinite(*options.until_time_s)) ||
+      (options.from_time_s && options.until_time_s &&
+       *options.from_time_s > *options.until_time_s)) {
+    throw std::invalid_argument("verify_plan: the time window must be finite with from <= until");
   }
   const auto& g = mission.grid;
   if (g.rows <= 0 || g.cols <= 0 || g.fine_rows <= 0 || g.fine_cols <= 0 || !positive(g.cell_m) ||

@@ -81,6 +81,16 @@ struct VerifyOptions {
   double coverage_tol_db{1e-9};   ///< SNR/SINR threshold slack (floating-point rounding only)
   bool check_pad_segment_coverage{true};  ///< false: the vertical take-off/landing segments and
                                           ///< their ground waypoints skip the coverage test only
+  /// Time window of the space checks, for re-planned plans (docs/replan.md): a plan re-planned
+  /// at T on a changed map is checked from T on against the updated mission (from_time_s = T)
+  /// and up to T against the original one (until_time_s = T). Only waypoints whose recomputed
+  /// time lies in the window and segments that leave and arrive inside it get the space tests
+  /// (bounds, no-fly cells and zones, clearance, coverage); a route cell gets the no-fly test
+  /// only when a waypoint in the window lies in it. Battery, time, events, take-off, landing,
+  /// route shape and summary are always checked over the whole plan. Empty = no bound.
+  /// std::invalid_argument when not finite or from > until.
+  std::optional<double> from_time_s{};
+  std::optional<double> until_time_s{};
 };
 
 /// The verdict: empty violations means the plan honours the mission.

@@ -1,5 +1,6 @@
-add_library(uavplan_planner planner.cpp)
+add_library(uavplan_planner planner.cpp replan.cpp)
 add_library(uavplan::planner ALIAS uavplan_planner)
 target_include_directories(uavplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavplan_planner PUBLIC uavplan::coarse uavplan::mission uavplan::plan
-                      PRIVATE uavplan::fine uavplan::channel uavplan::geometry uavplan::warnings)
+                      PRIVATE uavplan::fine uavplan::channel uavplan::geometry
+                              nlohmann_json::nlohmann_json uavplan::warnings)

@@ -176,15 +176,25 @@ struct CellFields {
   bool landing_ok{true};        // destination only
 };
 
-CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m) {
+// `air`: re-planning mid-air — whether the UAV flies (no take-off anywhere) and, for its current
+// cell, the entry voxel seed (energy and time of the straight segment from its position).
+CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m, bool airborne,
+                          const std::optional<Seed>& air_entry) {
   CellFields cf;
   cf.hub = hub_voxels(map);
   for (const Voxel& v : fine::pad_column(map.grid)) {
     if (map.free(v)) cf.pad_free.push_back(v);
   }
-  if (cf.hub.empty()) return cf;
   const GridSpec& g = map.grid;
-  const bool is_start = map.cell == m.start, is_dest = map.cell == m.destination;
+  if (air_entry) {
+    // The current cell's outgoing costs start where the UAV joins the voxel grid.
+    const Voxel e = geometry::voxel_from_index(g, air_entry->state);
+    const fine::FineQuery qa{.start = {e}, .takeoff = false, .goal = {e}, .land = false};
+    const fine::FineMdp mdp(map, qa, m.uav);
+    cf.from_hub = energy_field(mdp, {*air_entry}, false, m.uav);
+  }
+  if (cf.hub.empty()) return cf;
+  const bool is_start = !airborne && map.cell == m.start, is_dest = map.cell == m.destination;
 
   fine::FineQuery q{.start = cf.hub, .takeoff = false, .goal = cf.hub, .land = false};
   std::vector<Seed> hub_seeds;
@@ -213,7 +223,7 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     cf.to_hub = energy_field(mdp, seeds, true, m.uav);
   }
   const fine::FineMdp mdp(map, q, m.uav);
-  if (!is_start) cf.from_hub = energy_field(mdp, hub_seeds, false, m.uav);
+  if (!is_start && !air_entry) cf.from_hub = energy_field(mdp, hub_seeds, false, m.uav);
   if (!is_dest) cf.to_hub = energy_field(mdp, hub_seeds, true, m.uav);
   return cf;
 }
@@ -271,7 +281,9 @@ class RouteRefiner {
   RouteRefiner(const mission::Mission& m, const FineWorld& fw, const PlannerOptions& opt)
       : m_(m), fw_(fw), opt_(opt), g_(m.grid) {}
 
-  Refinement refine(const std::vector<MacroCell>& cells, const std::vector<bool>& recharge) {
+  // first_entry: re-planning mid-air, the voxel where the UAV joins the grid in cells[0].
+  Refinement refine(const std::vector<MacroCell>& cells, const std::vector<bool>& recharge,
+                    const std::optional<Voxel>& first_entry = std::nullopt) {
     Refinement out;
     const std::size_t k = cells.size() - 1;
     // 1. Backward pass: per route position the voxels from which the rest of the route refines
@@ -318,7 +330,7 @@ class RouteRefiner {
       }
     }
     // 2. Forward pass: fly each cell from where the previous one left off.
-    std::optional<Voxel> entry;
+    std::optional<Voxel> entry = first_entry;
     for (std::size_t i = 0; i <= k; ++i) {
       const fine::FineVoxelMap& map = map_of(fw_, g_, cells[i]);
       fine::FineQuery q;
@@ -353,7 +365,9 @@ class RouteRefiner {
         out.failed_index = static_cast<int>(i) - 1;
         out.reason = "the fine level finds no way through " + cell_str(cells[i]);
         if (out.failed_index < 0) {
-          out.reason = "no take-off from the start pad " + cell_str(cells[i]) + " leads on";
+          out.reason = first_entry ? "no way on from the UAV's position in " + cell_str(cells[i])
+                                   : "no take-off from the start pad " + cell_str(cells[i]) +
+                                         " leads on";
         }
         return out;
       }
@@ -396,9 +410,12 @@ struct Stitched {
   double distance_m{0.0}, energy{0.0};
 };
 
-Stitched stitch(const std::vector<Piece>& pieces, const mission::Mission& m) {
+// battery0 / t0 / airborne: re-planning from a mid-air state (no take-off event).
+Stitched stitch(const std::vector<Piece>& pieces, const mission::Mission& m,
+                const std::optional<AirborneStart>& air = std::nullopt) {
   Stitched st;
-  double battery = 1.0, t = 0.0;
+  double battery = air ? air->battery : 1.0, t = air ? air->t_s : 0.0;
+  st.min_battery = battery;
   for (std::size_t p = 0; p < pieces.size(); ++p) {
     const Piece& piece = pieces[p];
     for (std::size_t j = 0; j < piece.points.size(); ++j) {
@@ -434,7 +451,7 @@ Stitched stitch(const std::vector<Piece>& pieces, const mission::Mission& m) {
     }
   }
   if (!st.waypoints.empty()) {
-    st.waypoints.front().event = plan::WaypointEvent::takeoff;
+    if (!air) st.waypoints.front().event = plan::WaypointEvent::takeoff;
     st.waypoints.back().event = plan::WaypointEvent::land;
   }
   return st;
@@ -544,6 +561,33 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     if (opt.progress) opt.progress(stage, f);
   };
 
+  const bool air = opt.airborne.has_value();
+  if (air && (opt.coarse_only || opt.coarse_method == mission::CoarseMethod::paper)) {
+    throw std::invalid_argument(
+        "planner::plan_mission: a mid-air start needs a full plan with the energy or exact coarse "
+        "method (the paper learner always starts at the mission's start)");
+  }
+  MacroCell cur = m.start;  // the coarse start: the UAV's macro cell when mid-air
+  if (air) {
+    const Eigen::Vector3d& p = opt.airborne->position_m;
+    const auto c = geometry::macro_cell_of_checked(g, p.head<2>());
+    if (!c || !p.allFinite() || !(opt.airborne->battery >= 0.0 && opt.airborne->battery <= 1.0)) {
+      throw std::invalid_argument(
+          "planner::plan_mission: the mid-air start must lie in the area with a battery in [0, 1]");
+    }
+    cur = *c;
+  }
+  const auto coarse_params_now = [&](const std::vector<double>& warm) {
+    coarse::CoarseParams p = coarse_params(m, opt.coarse_method, opt.seed);
+    p.energy.model.quantum = opt.coarse_energy_quantum;
+    p.energy.warm_q = warm;
+    if (air) {
+      p.start_cell = to_coarse(cur);
+      p.start_battery = opt.airborne->battery;
+    }
+    return p;
+  };
+
   // --- Coarse only: the paper's accounting on the mission's own map. ---------------------------
   if (opt.coarse_only) {
     auto t0 = Clock::now();
@@ -561,7 +605,8 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     res.stats.coarse_map_s = seconds_since(t0);
     progress("coarse", 0.0);
     t0 = Clock::now();
-    res.coarse = coarse::plan_coarse(map, coarse_params(m, opt.coarse_method, opt.seed));
+    res.coarse = coarse::plan_coarse(map, coarse_params_now(opt.coarse_warm_q));
+    res.stats.coarse_episodes = res.coarse.episodes_run;
     res.stats.coarse_s = seconds_since(t0);
     progress("coarse", 1.0);
     fill_route(res.plan, res.coarse);
@@ -589,15 +634,53 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
   progress("voxel maps", 1.0);
 
   t0 = Clock::now();
+  // Mid-air: the UAV joins the voxel grid of its cell at the nearest free voxel centre that a
+  // free straight segment reaches (sampled like every other segment, fine::FreeSpace).
+  std::optional<Seed> air_entry;
+  if (air) {
+    const Eigen::Vector3d& p = opt.airborne->position_m;
+    const fine::FineVoxelMap& cm = fw.maps[geometry::macro_index(g, cur)];
+    std::vector<std::pair<double, std::size_t>> cand;
+    for (std::size_t v = 0; v < cm.voxel_count(); ++v) {
+      if (cm.reasons[v] != 0) continue;
+      const Eigen::Vector3d c = geometry::voxel_center_W(g, cur, geometry::voxel_from_index(g, v));
+      cand.push_back({(c - p).norm(), v});
+    }
+    std::sort(cand.begin(), cand.end());
+    constexpr std::size_t kMaxCandidates = 64;  // bounds the segment checks (nearest first)
+    for (std::size_t k = 0; k < cand.size() && k < kMaxCandidates; ++k) {
+      const Eigen::Vector3d c =
+          geometry::voxel_center_W(g, cur, geometry::voxel_from_index(g, cand[k].second));
+      if (space.segment_free(p, c)) {
+        air_entry = Seed{cand[k].second, fine::segment_energy(p, c, m.uav),
+                         fine::segment_time_s(p, c, m.uav)};
+        break;
+      }
+    }
+    if (!air_entry) {
+      std::ostringstream why;
+      why << "at t = " << opt.airborne->t_s << " s the UAV at (" << p.x() << ", " << p.y() << ", "
+          << p.z() << ") m in cell " << cell_str(cur)
+          << " reaches no free voxel of its cell in a straight free segment";
+      if (const std::uint8_t r = space.point_reasons(p); r != 0) {
+        why << " (its position is no longer free: reasons 0x" << std::hex << int{r} << std::dec
+            << ")";
+      }
+      res.plan.reason = why.str();
+      return res;
+    }
+  }
   fw.fields.resize(fw.maps.size());
-  detail::parallel_for(fw.maps.size(), opt.threads,
-                       [&](std::size_t i) { fw.fields[i] = compute_fields(fw.maps[i], m); });
+  detail::parallel_for(fw.maps.size(), opt.threads, [&](std::size_t i) {
+    const bool here = air && i == geometry::macro_index(g, cur);
+    fw.fields[i] = compute_fields(fw.maps[i], m, air, here ? air_entry : std::nullopt);
+  });
 
   // --- 2. Coarse map from the fine one. ---------------------------------------------------------
   coarse::MacroMap map = mission_kinds_map(m);
   const CellFields& start_f = fw.fields[geometry::macro_index(g, m.start)];
   const CellFields& dest_f = fw.fields[geometry::macro_index(g, m.destination)];
-  if (start_f.hub.empty() || !start_f.takeoff_ok) {
+  if (!air && (start_f.hub.empty() || !start_f.takeoff_ok)) {
     res.plan.reason = "no take-off is possible at the start pad " + cell_str(m.start) +
                       " (blocked or uncovered from the ground to the first altitude)";
     return res;
@@ -613,7 +696,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     const MacroCell c = geometry::macro_from_index(g, i);
     const coarse::Cell cc = to_coarse(c);
     if (m.is_no_fly_cell(c)) continue;
-    if (fw.fields[i].hub.empty() && !endpoint(m, c)) {
+    if (fw.fields[i].hub.empty() && !endpoint(m, c) && !(air && c == cur)) {
       map.set_kind(cc, coarse::CellKind::no_fly);
       const bool coverage_only = std::all_of(fw.maps[i].reasons.begin(), fw.maps[i].reasons.end(),
                                              [](std::uint8_t r) { return r == fine::kUncovered; });
@@ -647,7 +730,8 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       const CellFields& fc = fw.fields[i];
       const CellFields& fn = fw.fields[geometry::macro_index(g, n)];
       double best_e = kInf, best_t = kInf;
-      if (!fc.hub.empty() && !fn.hub.empty()) {
+      const bool from_ok = (air && c == cur) ? !fc.from_hub.energy.empty() : !fc.hub.empty();
+      if (from_ok && !fn.hub.empty()) {
         for (const fine::Entrance& e : fine::entrances(fw.maps[i], map_of(fw, g, n), face)) {
           const Eigen::Vector3d a = geometry::voxel_center_W(g, c, e.from);
           const Eigen::Vector3d b = geometry::voxel_center_W(g, n, e.to);
@@ -674,10 +758,16 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
 
   // --- 3. Coarse route, refinement, feedback. ---------------------------------------------------
   RouteRefiner refiner(m, fw, opt);
+  std::vector<double> warm = opt.coarse_warm_q;
+  const bool warm_energy = !warm.empty() && opt.coarse_method == mission::CoarseMethod::energy;
   for (int attempt = 0;; ++attempt) {
     t0 = Clock::now();
     progress("coarse", 0.0);
-    res.coarse = coarse::plan_coarse(map, coarse_params(m, opt.coarse_method, opt.seed));
+    res.coarse =
+        coarse::plan_coarse(map, coarse_params_now(warm_energy ? warm : std::vector<double>{}));
+    res.stats.coarse_episodes += res.coarse.episodes_run;
+    // A feedback re-plan changes a few moves of the map: the last table is a warm start too.
+    if (warm_energy) warm = res.coarse.q;
     res.stats.coarse_s += seconds_since(t0);
     progress("coarse", 1.0);
     fill_route(res.plan, res.coarse);
@@ -702,7 +792,14 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
 
     t0 = Clock::now();
     progress("refine", 0.0);
-    Refinement ref = refiner.refine(cells, recharge);
+    std::optional<Voxel> first_entry;
+    if (air_entry) first_entry = geometry::voxel_from_index(g, air_entry->state);
+    Refinement ref = refiner.refine(cells, recharge, first_entry);
+    if (ref.failure == RefineFailure::none && air_entry) {
+      // The straight segment from the UAV's position to its entry voxel (never smoothed).
+      const Eigen::Vector3d e = geometry::voxel_center_W(g, cur, *first_entry);
+      ref.pieces.insert(ref.pieces.begin(), Piece{cur, 0, {opt.airborne->position_m, e}, false});
+    }
     res.stats.refine_s += seconds_since(t0);
     res.stats.fine_fallbacks = ref.fallbacks;
     if (ref.failure == RefineFailure::takeoff || ref.failure == RefineFailure::landing) {
@@ -729,7 +826,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     t0 = Clock::now();
     std::vector<fine::SmoothResult> smoothed(ref.pieces.size());
     const double top_m = g.altitudes_m.back();
-    res.stats.energy_before_smoothing = stitch(ref.pieces, m).energy;
+    res.stats.energy_before_smoothing = stitch(ref.pieces, m, opt.airborne).energy;
     if (opt.smooth) {
       progress("smooth", 0.0);
       detail::parallel_for(ref.pieces.size(), opt.threads, [&](std::size_t p) {
@@ -745,7 +842,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     res.stats.smooth_s += seconds_since(t0);
     res.stats.refined_cells = static_cast<int>(cells.size());
 
-    Stitched st = stitch(ref.pieces, m);
+    Stitched st = stitch(ref.pieces, m, opt.airborne);
     res.stats.energy_after_smoothing = st.energy;
     if (st.first_violation_route_index >= 0) {
       // The fine level needs more energy than the coarse level assumed on this leg: raise the

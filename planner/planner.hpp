@@ -13,15 +13,26 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "coarse/coarse.hpp"
 #include "mission/mission.hpp"
 #include "plan/plan.hpp"
 
 namespace uavplan::planner {
+
+/// A UAV already in the air (re-planning, planner/replan.hpp): where it is, its battery there and
+/// the mission time. The plan then starts at this point instead of the take-off.
+struct AirborneStart {
+  Eigen::Vector3d position_m{0.0, 0.0, 0.0};  ///< world frame; its macro cell is the coarse start
+  double battery{1.0};                        ///< full batteries, on leaving the point
+  double t_s{0.0};                            ///< mission time on leaving the point
+};
 
 /// How a plan is made. Defaults come from the mission (method, seed) when the CLI does not say.
 struct PlannerOptions {
@@ -34,6 +45,17 @@ struct PlannerOptions {
   unsigned threads{0};      ///< 0 = hardware concurrency (results do not depend on it)
   /// Called with a stage name and a fraction in [0, 1] of that stage (progress on stderr).
   std::function<void(std::string_view stage, double fraction)> progress;
+  /// Re-planning: start mid-air (supported with the energy and exact coarse methods, not with
+  /// coarse_only; std::invalid_argument otherwise). The trajectory then begins at the point (no
+  /// take-off), flies straight to the nearest free voxel of its macro cell that a free segment
+  /// reaches, and continues with the normal refinement.
+  std::optional<AirborneStart> airborne{};
+  /// Energy learner: battery quantum (0 = auto, coarse::EnergyModelParams::quantum).
+  double coarse_energy_quantum{0.0};
+  /// Energy learner warm start: Q table of an earlier solve with the same grid and quantum
+  /// (coarse::EnergyParams::warm_q). Coarse re-plans after feedback then warm-start from the
+  /// previous attempt's table too. Empty = cold start (the behaviour of a fresh plan).
+  std::vector<double> coarse_warm_q{};
 };
 
 /// Options from the mission's own `coarse.method`, `fine.method` and `seed`.
@@ -49,6 +71,7 @@ struct PlannerStats {
   int replans{0};
   int refined_cells{0};
   int fine_fallbacks{0};  ///< fine learner queries that did not converge and were solved exactly
+  std::int64_t coarse_episodes{0};  ///< learner episodes over all coarse attempts
   double energy_before_smoothing{0.0};
   double energy_after_smoothing{0.0};
   std::vector<std::string> notes;  ///< cells made no-fly, stations unusable, re-plan causes

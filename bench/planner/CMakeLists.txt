@@ -1,2 +1,4 @@
 uavplan_add_bench(bench_two_level SOURCES two_level_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
+uavplan_add_bench(bench_replan SOURCES replan_bench.cpp
+                  LIBS uavplan::planner uavplan::plan uavplan::mission)

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   // which is what this bench shows next to the default mission's handful.
   for (int r = 0; r < 100; r += 3)
     for (int c = 0; c < 100; c += 3)
-      big.base_stations.push_back({"g" + std::to_string(r * 100 + c), channel::StationType::ground,
+      big.base_stations.push_back({std::to_string(r * 100 + c), channel::StationType::ground,
                                    {(c + 1.5) * big.grid.cell_m, (r + 1.5) * big.grid.cell_m, 25.0},
                                    m.base_stations.empty() ? 20.0 : m.base_stations[0].tx_power_dbm});
   bench(big, 1, "100x100 grid");
