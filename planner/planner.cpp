@@ -1,6 +1,7 @@
 #include "planner/planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -62,17 +63,6 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   return z ^ (z >> 31);
 }
 
-Voxel step_voxel(const Voxel& v, Move m) {
-  switch (m) {
-    case Move::U: return {v.row - 1, v.col, v.level};
-    case Move::D: return {v.row + 1, v.col, v.level};
-    case Move::L: return {v.row, v.col - 1, v.level};
-    case Move::R: return {v.row, v.col + 1, v.level};
-    case Move::A: return {v.row, v.col, v.level + 1};
-    case Move::W: return {v.row, v.col, v.level - 1};
-  }
-  return v;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Hub fields: least fine energy from a cell's hub to every voxel (forward) and from every voxel
@@ -125,7 +115,7 @@ Field energy_field(const fine::FineMdp& mdp, const std::vector<Seed>& seeds, boo
         c = mdp.cost(s, a);
       } else {
         // p --m--> s: p is one step against m.
-        const Voxel vp = step_voxel(vs, fine::opposite(m));
+        const Voxel vp = geometry::neighbour(vs, fine::opposite(m));
         if (!geometry::contains(g, vp)) continue;
         p = geometry::voxel_index(g, vp);
         if (!mdp.allowed(p, a)) continue;
@@ -167,11 +157,48 @@ std::vector<Voxel> hub_voxels(const fine::FineVoxelMap& map) {
   return hub;
 }
 
+// A field's values on the four faces of the cell only: a macro move prices hub → face →
+// neighbour's hub, so nothing else is ever read, and keeping whole fields for every cell would
+// cost 64 KB a cell (640 MB on a 100 × 100 grid). Slot of a face voxel: level · face length +
+// the coordinate along the face.
+struct FaceField {
+  std::array<std::vector<double>, 4> energy, time_s;  // indexed by int(Move) U D L R
+  bool empty() const { return energy[0].empty(); }
+  static std::size_t slot(const GridSpec& g, Move face, const Voxel& v) {
+    return face == Move::U || face == Move::D
+               ? static_cast<std::size_t>(v.level) * g.fine_cols + v.col
+               : static_cast<std::size_t>(v.level) * g.fine_rows + v.row;
+  }
+  double energy_at(const GridSpec& g, Move face, const Voxel& v) const {
+    return energy[static_cast<std::size_t>(face)][slot(g, face, v)];
+  }
+  double time_at(const GridSpec& g, Move face, const Voxel& v) const {
+    return time_s[static_cast<std::size_t>(face)][slot(g, face, v)];
+  }
+};
+
+FaceField on_faces(const Field& f, const GridSpec& g) {
+  FaceField out;
+  if (f.energy.empty()) return out;
+  for (Move face : {Move::U, Move::D, Move::L, Move::R}) {
+    const auto k = static_cast<std::size_t>(face);
+    const std::vector<Voxel> voxels = fine::face_voxels(g, face);
+    out.energy[k].assign(voxels.size(), kInf);
+    out.time_s[k].assign(voxels.size(), kInf);
+    for (const Voxel& v : voxels) {
+      const std::size_t i = geometry::voxel_index(g, v);
+      out.energy[k][FaceField::slot(g, face, v)] = f.energy[i];
+      out.time_s[k][FaceField::slot(g, face, v)] = f.time_s[i];
+    }
+  }
+  return out;
+}
+
 struct CellFields {
   std::vector<Voxel> hub;
   std::vector<Voxel> pad_free;  // free pad-column voxels (where a recharge can happen)
-  Field from_hub;               // start cell: from the take-off instead
-  Field to_hub;                 // destination: to the landing instead
+  FaceField from_hub;           // start cell: from the take-off instead
+  FaceField to_hub;             // destination: to the landing instead
   bool takeoff_ok{true};        // start only
   bool landing_ok{true};        // destination only
 };
@@ -191,7 +218,7 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     const Voxel e = geometry::voxel_from_index(g, air_entry->state);
     const fine::FineQuery qa{.start = {e}, .takeoff = false, .goal = {e}, .land = false};
     const fine::FineMdp mdp(map, qa, m.uav);
-    cf.from_hub = energy_field(mdp, {*air_entry}, false, m.uav);
+    cf.from_hub = on_faces(energy_field(mdp, {*air_entry}, false, m.uav), g);
   }
   if (cf.hub.empty()) return cf;
   const bool is_start = !airborne && map.cell == m.start, is_dest = map.cell == m.destination;
@@ -208,7 +235,7 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     const double t_takeoff = g.altitudes_m.front() / m.uav.speed_mps;
     for (const auto& [s, e] : mdp.sources()) seeds.push_back({s, e, t_takeoff});
     cf.takeoff_ok = !seeds.empty();
-    cf.from_hub = energy_field(mdp, seeds, false, m.uav);
+    cf.from_hub = on_faces(energy_field(mdp, seeds, false, m.uav), g);
   }
   if (is_dest) {
     fine::FineQuery ql = q;
@@ -220,11 +247,11 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
       if (const auto c = mdp.terminal_cost(s)) seeds.push_back({s, *c, t_land});
     }
     cf.landing_ok = !seeds.empty();
-    cf.to_hub = energy_field(mdp, seeds, true, m.uav);
+    cf.to_hub = on_faces(energy_field(mdp, seeds, true, m.uav), g);
   }
   const fine::FineMdp mdp(map, q, m.uav);
-  if (!is_start && !air_entry) cf.from_hub = energy_field(mdp, hub_seeds, false, m.uav);
-  if (!is_dest) cf.to_hub = energy_field(mdp, hub_seeds, true, m.uav);
+  if (!is_start && !air_entry) cf.from_hub = on_faces(energy_field(mdp, hub_seeds, false, m.uav), g);
+  if (!is_dest) cf.to_hub = on_faces(energy_field(mdp, hub_seeds, true, m.uav), g);
   return cf;
 }
 
@@ -544,11 +571,18 @@ coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMet
 coarse::MacroMap coarse_only_map(const mission::Mission& m, std::vector<std::string>* notes) {
   coarse::MacroMap map = mission_kinds_map(m);
   const std::vector<std::uint8_t> uncovered = uncovered_cells(m);
+  std::string list;
+  int count = 0;
   for (std::size_t i = 0; i < uncovered.size(); ++i) {
     const MacroCell c = geometry::macro_from_index(m.grid, i);
     if (!uncovered[i] || endpoint(m, c) || m.is_no_fly_cell(c)) continue;
     map.set_kind(to_coarse(c), coarse::CellKind::no_fly);
-    if (notes) notes->push_back("cell " + cell_str(c) + " is no-fly: no voxel centre is covered");
+    ++count;
+    list += ' ' + cell_str(c);
+  }
+  if (notes && count > 0) {
+    notes->push_back(std::to_string(count) +
+                     " cells are no-fly for the coarse level: no voxel centre is covered:" + list);
   }
   return map;
 }
@@ -587,6 +621,21 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     }
     return p;
   };
+  // A learner's "no route" says little about why: ask the exact solver on the same map, so that
+  // the reason names the constraint (walled off vs a gap wider than the battery range).
+  const auto infeasible_reason = [&](const coarse::MacroMap& map, const coarse::Route& r) {
+    std::string why = r.reason.empty() ? "the coarse method found no feasible route" : r.reason;
+    if (opt.coarse_method == mission::CoarseMethod::exact) return why;
+    coarse::CoarseParams ep = coarse_params_now({});
+    ep.method = coarse::Method::exact;
+    ep.exact_policy = false;
+    const coarse::Route ex = coarse::plan_coarse(map, ep).route;
+    why = std::string(mission::to_string(opt.coarse_method)) + ": " + why;
+    why += ex.feasible ? "; the exact solver finds a route of " + std::to_string(ex.moves()) +
+                             " moves (the learner missed it)"
+                       : "; exact solver: " + ex.reason;
+    return why;
+  };
 
   // --- Coarse only: the paper's accounting on the mission's own map. ---------------------------
   if (opt.coarse_only) {
@@ -612,7 +661,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     fill_route(res.plan, res.coarse);
     const coarse::Route& r = res.coarse.route;
     res.plan.feasible = r.feasible;
-    res.plan.reason = r.feasible ? "" : r.reason;
+    res.plan.reason = r.feasible ? "" : infeasible_reason(map, r);
     res.plan.summary.time_s = r.time_s;
     res.plan.summary.distance_m = r.moves() * g.cell_m;
     // Uniform costs (SPEC --coarse-only accounting): every macro move draws the same energy.
@@ -730,19 +779,18 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       const CellFields& fc = fw.fields[i];
       const CellFields& fn = fw.fields[geometry::macro_index(g, n)];
       double best_e = kInf, best_t = kInf;
-      const bool from_ok = (air && c == cur) ? !fc.from_hub.energy.empty() : !fc.hub.empty();
+      const bool from_ok = (air && c == cur) ? !fc.from_hub.empty() : !fc.hub.empty();
+      const Move back = fine::opposite(face);  // the neighbour's face we arrive through
       if (from_ok && !fn.hub.empty()) {
         for (const fine::Entrance& e : fine::entrances(fw.maps[i], map_of(fw, g, n), face)) {
           const Eigen::Vector3d a = geometry::voxel_center_W(g, c, e.from);
           const Eigen::Vector3d b = geometry::voxel_center_W(g, n, e.to);
-          const double en = fc.from_hub.energy[geometry::voxel_index(g, e.from)] +
-                            fine::segment_energy(a, b, m.uav) +
-                            fn.to_hub.energy[geometry::voxel_index(g, e.to)];
+          const double en = fc.from_hub.energy_at(g, face, e.from) +
+                            fine::segment_energy(a, b, m.uav) + fn.to_hub.energy_at(g, back, e.to);
           if (en < best_e) {
             best_e = en;
-            best_t = fc.from_hub.time_s[geometry::voxel_index(g, e.from)] +
-                     fine::segment_time_s(a, b, m.uav) +
-                     fn.to_hub.time_s[geometry::voxel_index(g, e.to)];
+            best_t = fc.from_hub.time_at(g, face, e.from) + fine::segment_time_s(a, b, m.uav) +
+                     fn.to_hub.time_at(g, back, e.to);
           }
         }
       }
@@ -774,8 +822,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     res.plan.summary.coarse_steps = res.coarse.route.moves();
     if (!res.coarse.route.feasible) {
       res.plan.feasible = false;
-      res.plan.reason = res.coarse.route.reason.empty() ? "the coarse method found no feasible route"
-                                                        : res.coarse.route.reason;
+      res.plan.reason = infeasible_reason(map, res.coarse.route);
       if (attempt > 0) {
         res.plan.reason += " (after " + std::to_string(attempt) +
                            " re-plan(s) with costs refined by the fine level)";

@@ -92,6 +92,11 @@ TEST(Planner, DestinationWalledOffIsInfeasibleWithReason) {
   const auto r = run(m, mission::CoarseMethod::exact, mission::FineMethod::exact);
   EXPECT_FALSE(r.plan.feasible);
   EXPECT_THAT(r.plan.reason, HasSubstr("walled off"));
+  // A learner's own "no route" is completed by the exact solver's diagnosis.
+  const auto learned = run(m, mission::CoarseMethod::energy, mission::FineMethod::q);
+  EXPECT_FALSE(learned.plan.feasible);
+  EXPECT_THAT(learned.plan.reason, HasSubstr("energy: "));
+  EXPECT_THAT(learned.plan.reason, HasSubstr("walled off"));
 }
 
 TEST(Planner, BatteryTooSmallForTheGapIsInfeasibleWithReason) {
