@@ -49,6 +49,8 @@ CLI::App* add_verify(CLI::App& app, VerifyCliOptions& o) {
                   "check space (zones, clearance, coverage) only from this time on (s; re-planned plans)");
   sub->add_option("--until-time", o.until_time_s,
                   "check space only up to this time (s; the flown part of a re-planned plan)");
+  sub->add_option("--update", o.update,
+                  "apply this map update to MISSION first (with --from-time T: the re-planned part)");
   return sub;
 }
 

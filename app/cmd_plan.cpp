@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/plan_commands.hpp"
 #include "mission/mission_io.hpp"
+#include "mission/update.hpp"
 #include "plan/plan_io.hpp"
 #include "plan/verify.hpp"
 #include "planner/planner.hpp"
@@ -111,7 +112,8 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
 }
 
 int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& /*err*/) {
-  const mission::Mission m = mission::read_mission(o.mission);
+  mission::Mission m = mission::read_mission(o.mission);
+  if (o.update) m = mission::apply_update(m, mission::read_update(*o.update, m));
   const plan::Plan p = plan::read_plan(o.plan);
   plan::VerifyOptions vo;
   vo.from_time_s = o.from_time_s;

@@ -57,8 +57,8 @@ int cmd_replan(const ReplanCliOptions& o, std::ostream& out, std::ostream& err) 
   po.coarse_method = *coarse;
   po.fine_method = *fine;
   po.threads = o.threads;
-  const planner::MapUpdate update = planner::read_update(o.update, m);
-  const mission::Mission updated = planner::apply_update(m, update);
+  const mission::MapUpdate update = mission::read_update(o.update, m);
+  const mission::Mission updated = mission::apply_update(m, update);
   if (o.output && o.output->has_parent_path() &&
       !std::filesystem::is_directory(o.output->parent_path())) {
     throw mission::InputError(o.output->string(), "", "the output folder does not exist");

@@ -36,6 +36,8 @@ struct VerifyCliOptions {
   std::filesystem::path plan;
   std::optional<double> from_time_s;
   std::optional<double> until_time_s;
+  /// Check against MISSION changed by this update file (the new part of a re-planned plan).
+  std::optional<std::filesystem::path> update;
 };
 int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& err);
 

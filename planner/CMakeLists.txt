@@ -3,4 +3,4 @@ add_library(uavplan::planner ALIAS uavplan_planner)
 target_include_directories(uavplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavplan_planner PUBLIC uavplan::coarse uavplan::mission uavplan::plan
                       PRIVATE uavplan::fine uavplan::channel uavplan::geometry
-                              nlohmann_json::nlohmann_json uavplan::warnings)
+                              uavplan::warnings)

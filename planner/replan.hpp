@@ -26,38 +26,11 @@
 #include <vector>
 
 #include "mission/mission.hpp"
+#include "mission/update.hpp"
 #include "plan/plan.hpp"
 #include "planner/planner.hpp"
 
 namespace uavplan::planner {
-
-/// A change of the map at time T (the update file's content).
-struct MapUpdate {
-  struct StationMove {
-    std::string id;
-    Eigen::Vector3d position_m{0.0, 0.0, 0.0};
-  };
-  std::vector<StationMove> move_base_stations;
-  std::vector<std::string> remove_base_stations;
-  std::vector<channel::BaseStation> add_base_stations;
-  std::vector<geometry::NoFlyZone> add_no_fly_zones;
-  std::vector<geometry::MacroCell> add_no_fly_cells;
-  std::vector<geometry::Box> add_obstacles;
-};
-
-/// Parses and validates update JSON against the mission it changes (ids must exist, added ids must
-/// be new, cells inside the grid and not the start, destination or a power station; every value
-/// with the mission reader's ranges). Throws mission::InputError(source_name, pointer,
-/// expectation).
-MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& source_name,
-                       const mission::Mission& m);
-/// parse_update on a file (InputError for a missing or unreadable file too).
-MapUpdate read_update(const std::filesystem::path& file, const mission::Mission& m);
-
-/// The mission after the change: stations removed, then moved, then added; zones, cells and boxes
-/// appended. Name, grid, UAV, stations of power and everything else unchanged. Throws
-/// std::invalid_argument for an update that does not fit the mission (parse_update rules).
-mission::Mission apply_update(const mission::Mission& m, const MapUpdate& u);
 
 /// The UAV's state at time T along a plan's trajectory (SPEC: t_s and battery on arrival,
 /// recharge_s spent at a recharge waypoint). Between waypoints the position is interpolated

@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
     std::printf("the mission is infeasible: %s\n", old.reason.c_str());
     return 1;
   }
-  const mission::Mission updated = planner::apply_update(
-      m, planner::parse_update(
+  const mission::Mission updated = mission::apply_update(
+      m, mission::parse_update(
              R"({ "move_base_stations": [ { "id": "a2", "position_m": [15000, 1000, 300] } ] })",
              "bench-update.json", m));
   std::printf(

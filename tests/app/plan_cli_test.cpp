@@ -211,3 +211,41 @@ TEST(PlanCli, SweepWritesCsvAndFigureAndRefusesBadRanges) {
   EXPECT_EQ(many.code, 2);
   EXPECT_THAT(many.err, HasSubstr("extra power stations fit"));
 }
+
+TEST(PlanCli, ReplanOnAChangedMapAndVerifyBothHalves) {
+  // The replan test's case (tests/planner/replan_test.cpp): a zone appears across the route at
+  // T = 190 s, mid-segment.
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path update = dir.write(
+      "u.json", R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
+  const fs::path plan = dir.path() / "plan.json";
+  const fs::path replanned = dir.path() / "replanned.json";
+  ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "-o", plan.string()}).code, 0);
+  const CliResult r = run({"replan", mission.string(), plan.string(), update.string(), "--at-time",
+                           "190", "-o", replanned.string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The new part honours the changed map, the flown part the original one.
+  CliResult v = run({"verify", mission.string(), replanned.string(), "--update", update.string(),
+                     "--from-time", "190"});
+  EXPECT_EQ(v.code, 0) << v.out;
+  v = run({"verify", mission.string(), replanned.string(), "--until-time", "190"});
+  EXPECT_EQ(v.code, 0) << v.out;
+  // The old plan flies into the new zone after T: the change mattered.
+  v = run({"verify", mission.string(), plan.string(), "--update", update.string(), "--from-time",
+           "190"});
+  EXPECT_EQ(v.code, 1);
+  EXPECT_THAT(v.out, HasSubstr("no_fly_zone"));
+  // Bad input: T beyond the plan, a bad update; no output file then.
+  const fs::path none = dir.path() / "none.json";
+  CliResult b = run({"replan", mission.string(), plan.string(), update.string(), "--at-time",
+                     "1e6", "-o", none.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_EQ(count_lines(b.err), 1U);
+  const fs::path bad = dir.write("bad.json", R"({ "add_no_fly_zones": [ { "center_m": [1, 2] } ] })");
+  b = run({"replan", mission.string(), plan.string(), bad.string(), "--at-time", "10", "-o",
+           none.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_THAT(b.err, HasSubstr("/add_no_fly_zones/0"));
+  EXPECT_FALSE(fs::exists(none));
+}

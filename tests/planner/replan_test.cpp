@@ -124,8 +124,8 @@ Case make_case(const std::string& update_json) {
   c.original = fixtures::parse(fixtures::small_mission_json());
   c.warm = planner::previous_coarse(c.original, options(c.original));
   c.old_plan = c.warm.reproduced;
-  c.updated = planner::apply_update(c.original,
-                                    planner::parse_update(update_json, "update.json", c.original));
+  c.updated = mission::apply_update(c.original,
+                                    mission::parse_update(update_json, "update.json", c.original));
   return c;
 }
 
@@ -271,7 +271,7 @@ TEST(Replan, WarmStartSavesEpisodesAndFindsTheSameRouteTime) {
 std::string update_error(const std::string& json) {
   const mission::Mission m = fixtures::parse(fixtures::small_mission_json());
   try {
-    planner::parse_update(json, "u.json", m);
+    mission::parse_update(json, "u.json", m);
   } catch (const mission::InputError& e) {
     return e.what();
   }
@@ -312,13 +312,13 @@ TEST(ReplanUpdate, BadUpdatesNameTheFieldAndTheExpectation) {
 
 TEST(ReplanUpdate, ApplyChangesOnlyWhatItSays) {
   const mission::Mission m = fixtures::parse(fixtures::small_mission_json());
-  const auto u = planner::parse_update(
+  const auto u = mission::parse_update(
       R"({ "remove_base_stations": ["g2"],
            "move_base_stations": [ { "id": "a1", "position_m": [1600, 1600, 120] } ],
            "add_base_stations": [ { "id": "a2", "type": "aerial", "position_m": [100, 100, 90] } ],
            "add_no_fly_cells": [[0, 4]], "add_obstacles": [ { "min_m": [0, 0, 0], "max_m": [1, 1, 1] } ] })",
       "u.json", m);
-  const mission::Mission n = planner::apply_update(m, u);
+  const mission::Mission n = mission::apply_update(m, u);
   ASSERT_EQ(n.base_stations.size(), 3U);
   EXPECT_EQ(n.base_stations[0].id, "g1");
   EXPECT_EQ(n.base_stations[1].id, "a1");
