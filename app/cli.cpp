@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
-#include <system_error>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -27,30 +27,37 @@ CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
 
 CLI::App* add_plan(CLI::App& app, PlanOptions& o) {
   CLI::App* sub = app.add_subcommand(
-      "plan", "Plan the mission: coarse route and recharge stops, fine 3D trajectory (SPEC plan file)");
+      "plan",
+      "Plan the mission: coarse route and recharge stops, fine 3D trajectory (SPEC plan file)");
   sub->add_option("MISSION", o.mission, "mission JSON file")->required();
   sub->add_option("-o,--output", o.output, "write the plan here (atomically); default: stdout");
-  sub->add_option("--images", o.images, "also render the standard images (and convergence.csv) into DIR");
+  sub->add_option("--images", o.images,
+                  "also render the standard images (and convergence.csv) into DIR");
   sub->add_option("--seed", o.seed, "random seed (default: the mission's seed)");
-  sub->add_option("--coarse", o.coarse, "coarse method: paper | energy | exact (default: the mission's)");
+  sub->add_option("--coarse", o.coarse,
+                  "coarse method: paper | energy | exact (default: the mission's)");
   sub->add_option("--fine", o.fine, "fine method: q | exact (default: the mission's)");
   sub->add_flag("--coarse-only", o.coarse_only, "plan the coarse level alone (no trajectory)");
-  sub->add_option("--threads", o.threads, "worker threads (0 = all cores; the plan does not depend on it)");
+  sub->add_option("--threads", o.threads,
+                  "worker threads (0 = all cores; the plan does not depend on it)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }
 
 CLI::App* add_verify(CLI::App& app, VerifyCliOptions& o) {
   CLI::App* sub = app.add_subcommand(
-      "verify", "Check a plan against its mission independently of the planner (exit 1 on violations)");
+      "verify",
+      "Check a plan against its mission independently of the planner (exit 1 on violations)");
   sub->add_option("MISSION", o.mission, "mission JSON file")->required();
   sub->add_option("PLAN", o.plan, "plan JSON file")->required();
-  sub->add_option("--from-time", o.from_time_s,
-                  "check space (zones, clearance, coverage) only from this time on (s; re-planned plans)");
+  sub->add_option(
+      "--from-time", o.from_time_s,
+      "check space (zones, clearance, coverage) only from this time on (s; re-planned plans)");
   sub->add_option("--until-time", o.until_time_s,
                   "check space only up to this time (s; the flown part of a re-planned plan)");
-  sub->add_option("--update", o.update,
-                  "apply this map update to MISSION first (with --from-time T: the re-planned part)");
+  sub->add_option(
+      "--update", o.update,
+      "apply this map update to MISSION first (with --from-time T: the re-planned part)");
   return sub;
 }
 
@@ -59,37 +66,45 @@ CLI::App* add_replan(CLI::App& app, ReplanCliOptions& o) {
       "replan", "Re-plan a plan from the UAV's state at time T on a changed map (docs/replan.md)");
   sub->add_option("MISSION", o.mission, "mission JSON file the plan was made for")->required();
   sub->add_option("PLAN", o.plan, "plan JSON file (feasible, with a trajectory)")->required();
-  sub->add_option("UPDATE", o.update, "update JSON file: stations moved/removed/added, zones, cells, boxes")
+  sub->add_option("UPDATE", o.update,
+                  "update JSON file: stations moved/removed/added, zones, cells, boxes")
       ->required();
-  sub->add_option("--at-time", o.at_time_s, "time T of the change, in [0, end of the plan] s")->required();
+  sub->add_option("--at-time", o.at_time_s, "time T of the change, in [0, end of the plan] s")
+      ->required();
   sub->add_option("-o,--output", o.output, "write the new plan here (atomically); default: stdout");
   sub->add_option("--images", o.images, "also render the new plan on the updated mission into DIR");
-  sub->add_option("--threads", o.threads, "worker threads (0 = all cores; the plan does not depend on it)");
+  sub->add_option("--threads", o.threads,
+                  "worker threads (0 = all cores; the plan does not depend on it)");
   sub->add_flag("--cold", o.cold, "do not warm-start the coarse learner (for comparison)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }
 
 CLI::App* add_render(CLI::App& app, RenderCliOptions& o) {
-  CLI::App* sub = app.add_subcommand("render", "Render a plan's images (3D views and figures) as PNG");
+  CLI::App* sub =
+      app.add_subcommand("render", "Render a plan's images (3D views and figures) as PNG");
   sub->add_option("MISSION", o.mission, "mission JSON file")->required();
   sub->add_option("PLAN", o.plan, "plan JSON file")->required();
   sub->add_option("-o,--output", o.output_dir, "output folder")->required();
   sub->add_option("--width", o.width_px, "3D image width in pixels")->check(CLI::Range(64, 8192));
-  sub->add_option("--height", o.height_px, "3D image height in pixels")->check(CLI::Range(64, 8192));
+  sub->add_option("--height", o.height_px, "3D image height in pixels")
+      ->check(CLI::Range(64, 8192));
   return sub;
 }
 
 CLI::App* add_sweep(CLI::App& app, SweepCliOptions& o) {
   CLI::App* sub = app.add_subcommand(
-      "sweep", "The paper's Fig. 4: success rate against the number of extra random power stations");
-  sub->add_option("MISSION", o.mission, "mission JSON file (grid, start, destination, no-fly, battery)")
+      "sweep",
+      "The paper's Fig. 4: success rate against the number of extra random power stations");
+  sub->add_option("MISSION", o.mission,
+                  "mission JSON file (grid, start, destination, no-fly, battery)")
       ->required();
   sub->add_option("--ps", o.ps_range, "range of extra power stations MIN:MAX")->required();
   sub->add_option("--trials", o.trials, "trials per number of power stations")->required();
   sub->add_option("-o,--output", o.output_dir, "output folder for sweep.csv and sweep.png");
   sub->add_flag("--paper", o.paper, "also run the paper learner (slow)");
-  sub->add_option("--threads", o.threads, "worker threads (0 = all cores; results do not depend on it)");
+  sub->add_option("--threads", o.threads,
+                  "worker threads (0 = all cores; results do not depend on it)");
   sub->add_option("--seed", o.seed, "random seed (default: the mission's seed)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress bar on stderr");
   return sub;
@@ -124,8 +139,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
         names += (names.empty() ? "" : ", ") + sub->get_name();
       }
-      err << "uavplan: usage error: unknown subcommand \"" << argv[1] << "\"; expected one of: "
-          << names << " (run 'uavplan --help')\n";
+      err << "uavplan: usage error: unknown subcommand \"" << argv[1]
+          << "\"; expected one of: " << names << " (run 'uavplan --help')\n";
       return kExitBadInput;
     }
   }
@@ -152,7 +167,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     err << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::system_error& e) {
-    // Output files that cannot be written (filesystem_error is a system_error): bad input, one line.
+    // Output files that cannot be written (filesystem_error is a system_error): bad input, one
+    // line.
     err << "uavplan: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -42,7 +42,9 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   if (o.seed) po.seed = *o.seed;
   if (o.coarse) {
     const auto c = mission::coarse_method_from_string(*o.coarse);
-    if (!c) throw mission::InputError("--coarse", "", "expected paper, energy or exact, got \"" + *o.coarse + "\"");
+    if (!c)
+      throw mission::InputError("--coarse", "",
+                                "expected paper, energy or exact, got \"" + *o.coarse + "\"");
     po.coarse_method = *c;
   }
   if (o.fine) {
@@ -53,7 +55,8 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   po.coarse_only = o.coarse_only;
   po.threads = o.threads;
   // Output folders are checked before the work, so that a typo does not cost a whole plan.
-  if (o.output && o.output->has_parent_path() && !std::filesystem::is_directory(o.output->parent_path())) {
+  if (o.output && o.output->has_parent_path() &&
+      !std::filesystem::is_directory(o.output->parent_path())) {
     throw mission::InputError(o.output->string(), "", "the output folder does not exist");
   }
   const auto t_start = Clock::now();
@@ -92,7 +95,8 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     if (!r.coarse.deltas.empty()) {
       std::ostringstream csv;
       csv << "episode,max_abs_delta_q\n";
-      for (std::size_t i = 0; i < r.coarse.deltas.size(); ++i) csv << i + 1 << ',' << r.coarse.deltas[i] << '\n';
+      for (std::size_t i = 0; i < r.coarse.deltas.size(); ++i)
+        csv << i + 1 << ',' << r.coarse.deltas[i] << '\n';
       write_text_atomic(*o.images / "convergence.csv", csv.str());
     }
   }
@@ -136,7 +140,8 @@ int cmd_render(const RenderCliOptions& o, std::ostream& /*out*/, std::ostream& e
   render::RenderAllOptions ro;
   ro.view3d.width_px = o.width_px;
   ro.view3d.height_px = o.height_px;
-  for (const auto& f : render::render_all(m, p, o.output_dir, ro)) err << "uavplan: wrote " << f.string() << '\n';
+  for (const auto& f : render::render_all(m, p, o.output_dir, ro))
+    err << "uavplan: wrote " << f.string() << '\n';
   return kExitOk;
 }
 

@@ -27,7 +27,8 @@ std::pair<int, int> parse_range(const std::string& s) {
   const std::string_view sv(s);
   if (colon == std::string::npos || !ok(sv.substr(0, colon), lo) || !ok(sv.substr(colon + 1), hi) ||
       lo < 0 || hi < lo) {
-    throw mission::InputError("--ps", "", "expected MIN:MAX with 0 <= MIN <= MAX, got \"" + s + "\"");
+    throw mission::InputError("--ps", "",
+                              "expected MIN:MAX with 0 <= MIN <= MAX, got \"" + s + "\"");
   }
   return {lo, hi};
 }
@@ -43,9 +44,10 @@ int cmd_sweep(const SweepCliOptions& o, std::ostream& out, std::ostream& err) {
   const coarse::MacroMap base = planner::coarse_only_map(m);
   const int free_cells = base.num_cells() - base.count(coarse::CellKind::no_fly) - 2;
   if (hi > free_cells) {
-    throw mission::InputError("--ps", "", "at most " + std::to_string(free_cells) +
-                                              " extra power stations fit on this grid, got " +
-                                              std::to_string(hi));
+    throw mission::InputError("--ps", "",
+                              "at most " + std::to_string(free_cells) +
+                                  " extra power stations fit on this grid, got " +
+                                  std::to_string(hi));
   }
   std::filesystem::create_directories(o.output_dir);
   coarse::SweepParams sp;
@@ -105,8 +107,8 @@ int cmd_sweep(const SweepCliOptions& o, std::ostream& out, std::ostream& err) {
   render::render_sweep(points, render::FigureOptions{}, o.output_dir / "sweep.png");
   out << csv.str();
   if (!o.quiet) {
-    err << "uavplan: wrote " << csv_path.string() << " and " << (o.output_dir / "sweep.png").string()
-        << '\n';
+    err << "uavplan: wrote " << csv_path.string() << " and "
+        << (o.output_dir / "sweep.png").string() << '\n';
   }
   return kExitOk;
 }

@@ -30,17 +30,8 @@ std::string val(double v) {
   return s.str();
 }
 
-std::string cell(const geometry::MacroCell& c) {
-  std::string s("[");
-  s += std::to_string(c.row);
-  s += ", ";
-  s += std::to_string(c.col);
-  s += "]";
-  return s;
-}
-
-std::string radius_text(const std::optional<double>& lo, const std::optional<double>& hi,
-                        int count, int out_of_reach) {
+std::string radius_text(const std::optional<double>& lo, const std::optional<double>& hi, int count,
+                        int out_of_reach) {
   if (count == 0) return "-";
   std::string s;
   if (!lo) {
@@ -70,9 +61,9 @@ CoverageSummary summarize_coverage(const mission::Mission& m) {
   constexpr double kWorkBudget = 2e7;
   const long long nx_all = static_cast<long long>(g.cols) * g.fine_cols;
   const long long ny_all = static_cast<long long>(g.rows) * g.fine_rows;
-  const double per_axis = std::sqrt(
-      kWorkBudget / static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()) *
-                                        std::max<std::size_t>(1, g.altitudes_m.size())));
+  const double per_axis =
+      std::sqrt(kWorkBudget / static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()) *
+                                                  std::max<std::size_t>(1, g.altitudes_m.size())));
   const auto cap = std::max(16LL, static_cast<long long>(per_axis));
   const long long step_x = (nx_all + cap - 1) / cap;
   const long long step_y = (ny_all + cap - 1) / cap;
@@ -89,7 +80,8 @@ CoverageSummary summarize_coverage(const mission::Mission& m) {
       const auto r = channel::coverage_radius_m(s, h, m.radio);
       const bool ground = s.type == channel::StationType::ground;
       if (r) {
-        widen(ground ? a.ground_min_m : a.aerial_min_m, ground ? a.ground_max_m : a.aerial_max_m, *r);
+        widen(ground ? a.ground_min_m : a.aerial_min_m, ground ? a.ground_max_m : a.aerial_max_m,
+              *r);
       } else {
         ++(ground ? a.ground_out_of_reach : a.aerial_out_of_reach);
       }
@@ -104,8 +96,8 @@ CoverageSummary summarize_coverage(const mission::Mission& m) {
         covered += field.covered(p) ? 1 : 0;
       }
     }
-    a.covered_fraction = static_cast<double>(covered) /
-                         static_cast<double>(summary.samples_x * summary.samples_y);
+    a.covered_fraction =
+        static_cast<double>(covered) / static_cast<double>(summary.samples_x * summary.samples_y);
     summary.levels.push_back(a);
   }
   return summary;
@@ -118,7 +110,8 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
 
   int ground = 0;
   int aerial = 0;
-  for (const auto& s : m.base_stations) ++(s.type == channel::StationType::ground ? ground : aerial);
+  for (const auto& s : m.base_stations)
+    ++(s.type == channel::StationType::ground ? ground : aerial);
   const bool start_listed = std::find(m.power_stations.begin(), m.power_stations.end(), m.start) !=
                             m.power_stations.end();
 
@@ -130,9 +123,11 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
   o << "fine grid   " << g.fine_rows << " x " << g.fine_cols << " cells of "
     << val(g.fine_cell_x_m()) << " x " << val(g.fine_cell_y_m()) << " m per macro cell, "
     << g.levels() << " altitudes (";
-  for (std::size_t k = 0; k < g.altitudes_m.size(); ++k) o << (k ? ", " : "") << val(g.altitudes_m[k]);
+  for (std::size_t k = 0; k < g.altitudes_m.size(); ++k)
+    o << (k ? ", " : "") << val(g.altitudes_m[k]);
   o << " m)\n";
-  o << "route       start " << cell(m.start) << ", destination " << cell(m.destination) << "\n";
+  o << "route       start " << geometry::to_string(m.start) << ", destination "
+    << geometry::to_string(m.destination) << "\n";
   o << "objects     " << m.power_stations.size() << " power stations"
     << (start_listed ? " (start included)" : " (+ the start)") << ", " << m.no_fly_cells.size()
     << " no-fly cells, " << m.no_fly_zones.size() << " no-fly zones, " << m.obstacles.size()
@@ -141,16 +136,16 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
   o << "octomap     " << (m.octomap_path ? m.octomap_path->string() : std::string("none")) << "\n";
 
   const int moves = mission::battery_range_moves(m);
-  o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery)
-    << ") x " << val(u.speed_mps) << " m/s x " << val(u.endurance_s) << " s / " << val(g.cell_m)
+  o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery) << ") x "
+    << val(u.speed_mps) << " m/s x " << val(u.endurance_s) << " s / " << val(g.cell_m)
     << " m = " << num(mission::battery_range_cells(m), 6)
     << " cells (SPEC: 800/60 m/s gives 10, 13.333 m/s gives 9)\n";
   o << "radio       carrier " << val(m.radio.carrier_hz / 1e9) << " GHz, noise "
     << val(m.radio.noise_dbm) << " dBm, min SNR " << val(m.radio.min_snr_db) << " dB, min SINR "
     << (m.radio.min_sinr_db ? val(*m.radio.min_sinr_db) + " dB" : std::string("none")) << "\n";
   o << "planning    coarse " << mission::to_string(m.coarse.method) << " (" << m.coarse.episodes
-    << " episodes, gamma " << val(m.coarse.gamma) << ", alpha " << val(m.coarse.alpha)
-    << "), fine " << mission::to_string(m.fine.method) << "\n";
+    << " episodes, gamma " << val(m.coarse.gamma) << ", alpha " << val(m.coarse.alpha) << "), fine "
+    << mission::to_string(m.fine.method) << "\n";
 
   if (m.base_stations.empty()) {
     o << "coverage    no base stations: coverage is no constraint (SPEC)\n";
@@ -160,8 +155,10 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     for (const auto& a : cs.levels) {
       std::ostringstream line;
       line << "            " << std::left << std::setw(10) << (val(a.altitude_m) + " m")
-           << std::setw(23) << radius_text(a.ground_min_m, a.ground_max_m, ground, a.ground_out_of_reach)
-           << std::setw(23) << radius_text(a.aerial_min_m, a.aerial_max_m, aerial, a.aerial_out_of_reach)
+           << std::setw(23)
+           << radius_text(a.ground_min_m, a.ground_max_m, ground, a.ground_out_of_reach)
+           << std::setw(23)
+           << radius_text(a.aerial_min_m, a.aerial_max_m, aerial, a.aerial_out_of_reach)
            << num(100.0 * a.covered_fraction, 1) << " %";
       o << line.str() << "\n";
     }

@@ -46,7 +46,8 @@ double sinr_db(std::span<const BaseStation> stations, std::size_t serving,
       interference_mw += db_to_linear(received_power_dbm(stations[j], p_W, radio.carrier_hz));
     }
   }
-  const double signal_mw = db_to_linear(received_power_dbm(stations[serving], p_W, radio.carrier_hz));
+  const double signal_mw =
+      db_to_linear(received_power_dbm(stations[serving], p_W, radio.carrier_hz));
   return linear_to_db(signal_mw / (db_to_linear(radio.noise_dbm) + interference_mw));
 }
 
@@ -80,8 +81,8 @@ LinkQuality best_server(std::span<const BaseStation> stations, const Eigen::Vect
     }
   }
   q.sinr_db = sinr_db(stations, static_cast<std::size_t>(q.best_station), p_W, radio);
-  q.covered = q.snr_db >= radio.min_snr_db &&
-              (!radio.min_sinr_db || q.sinr_db >= *radio.min_sinr_db);
+  q.covered =
+      q.snr_db >= radio.min_snr_db && (!radio.min_sinr_db || q.sinr_db >= *radio.min_sinr_db);
   return q;
 }
 
@@ -146,7 +147,8 @@ bool CoverageField::segment_in_one_ball(const Eigen::Vector3d& a_W,
   if (min_sinr_linear_ || stations_.empty()) return false;
   const auto inside_both = [&](std::size_t i) {
     const double r2 = reach2_m2_[i] * (1.0 - 1e-9);
-    return (a_W - positions_m_[i]).squaredNorm() <= r2 && (b_W - positions_m_[i]).squaredNorm() <= r2;
+    return (a_W - positions_m_[i]).squaredNorm() <= r2 &&
+           (b_W - positions_m_[i]).squaredNorm() <= r2;
   };
   if (use_buckets_) {
     const std::vector<int>* bucket = bucket_of(a_W);
@@ -170,7 +172,8 @@ bool CoverageField::covered(const Eigen::Vector3d& p_W) const {
     if (!bucket) return false;
     for (int i : *bucket) {
       const auto k = static_cast<std::size_t>(i);
-      if (snr_gain_m2_[k] / std::max((p_W - positions_m_[k]).squaredNorm(), 1.0) >= min_snr_linear_) {
+      if (snr_gain_m2_[k] / std::max((p_W - positions_m_[k]).squaredNorm(), 1.0) >=
+          min_snr_linear_) {
         return true;
       }
     }

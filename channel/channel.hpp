@@ -66,7 +66,8 @@ double reference_snr_linear(const BaseStation& station, const RadioParams& radio
 
 /// Paper eq. 1: at altitude H the station covers the horizontal disc of radius
 /// R = sqrt(γ0/S_min − (H − H_station)²). std::nullopt when γ0/S_min < (H − H_station)²: the
-/// altitude is out of reach everywhere. The same disc as the SNR test (SNR ≥ S_min ⇔ d² ≤ γ0/S_min).
+/// altitude is out of reach everywhere. The same disc as the SNR test (SNR ≥ S_min ⇔ d² ≤
+/// γ0/S_min).
 std::optional<double> coverage_radius_m(const BaseStation& station, double altitude_m,
                                         const RadioParams& radio);
 

@@ -49,10 +49,10 @@ CoarseResult plan_coarse(const MacroMap& map, const CoarseParams& params) {
       break;
     }
     case Method::exact: {
-      res.route = params.start_cell || params.start_battery < 1.0
-                      ? solve_exact_from(map, params.start_cell.value_or(map.start()),
-                                         params.start_battery)
-                      : solve_exact(map);
+      res.route =
+          params.start_cell || params.start_battery < 1.0
+              ? solve_exact_from(map, params.start_cell.value_or(map.start()), params.start_battery)
+              : solve_exact(map);
       if (params.exact_policy) res.policy = exact_policy(map);
       break;
     }

@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto m = uavplan::mission::parse_mission(text, "fuzz/input.json");
     // Touch what a consumer would read first, so that a half-built mission would show.
-    volatile std::size_t n = m.power_stations.size() + m.base_stations.size() + m.grid.macro_count();
+    volatile std::size_t n =
+        m.power_stations.size() + m.base_stations.size() + m.grid.macro_count();
     (void)n;
   } catch (const uavplan::mission::InputError& e) {
     // The expected outcome for bad input; its contract (SPEC): one line, a JSON pointer or none.

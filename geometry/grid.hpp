@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace uavplan::geometry {
@@ -72,6 +73,9 @@ struct GridSpec {
   }
 };
 
+/// "[row, col]", as SPEC writes cells and every message of the project prints them.
+std::string to_string(const MacroCell& c);
+
 bool contains(const GridSpec& g, const MacroCell& c);
 bool contains(const GridSpec& g, const Voxel& v);
 
@@ -127,7 +131,8 @@ MacroCell macro_cell_of(const GridSpec& g, const Eigen::Vector2d& p_W);
 /// The macro cell holding p_W, or std::nullopt outside the area.
 std::optional<MacroCell> macro_cell_of_checked(const GridSpec& g, const Eigen::Vector2d& p_W);
 
-/// World-frame centre of a fine voxel of a macro cell (its fine cell's centre at altitude_m[level]).
+/// World-frame centre of a fine voxel of a macro cell (its fine cell's centre at
+/// altitude_m[level]).
 Eigen::Vector3d voxel_center_W(const GridSpec& g, const MacroCell& m, const Voxel& v);
 /// Centre of a voxel in its macro cell's local frame.
 Eigen::Vector3d voxel_center_M(const GridSpec& g, const Voxel& v);

@@ -6,9 +6,12 @@ namespace uavplan::mission {
 
 const char* to_string(CoarseMethod m) {
   switch (m) {
-    case CoarseMethod::paper: return "paper";
-    case CoarseMethod::energy: return "energy";
-    case CoarseMethod::exact: return "exact";
+    case CoarseMethod::paper:
+      return "paper";
+    case CoarseMethod::energy:
+      return "energy";
+    case CoarseMethod::exact:
+      return "exact";
   }
   return "?";
 }
@@ -29,8 +32,8 @@ std::optional<FineMethod> fine_method_from_string(const std::string& s) {
 }
 
 bool Mission::is_power_station(const geometry::MacroCell& c) const {
-  return c == start || std::find(power_stations.begin(), power_stations.end(), c) !=
-                           power_stations.end();
+  return c == start ||
+         std::find(power_stations.begin(), power_stations.end(), c) != power_stations.end();
 }
 
 bool Mission::is_no_fly_cell(const geometry::MacroCell& c) const {

@@ -132,7 +132,8 @@ class Reader : public detail::JsonReader {
         }
       }
       const std::string_view b = best ? best : "";
-      const bool prefix = !key.empty() && (b.starts_with(key) || std::string_view(key).starts_with(b));
+      const bool prefix =
+          !key.empty() && (b.starts_with(key) || std::string_view(key).starts_with(b));
       if (best && (best_d <= std::max<std::size_t>(2, b.size() / 3) || prefix)) {
         return std::string("unknown field; did you mean \"") + best + "\"?";
       }
@@ -148,7 +149,8 @@ class Reader : public detail::JsonReader {
   };
 
   double number(const json& j, const std::string& pointer, const Range& range) const {
-    if (!j.is_number()) fail(pointer, "expected a number in " + range.text() + ", got " + describe(j));
+    if (!j.is_number())
+      fail(pointer, "expected a number in " + range.text() + ", got " + describe(j));
     const double v = j.get<double>();
     if (!std::isfinite(v) || !range.contains(v)) {
       fail(pointer, "expected a number in " + range.text() + ", got " + describe(j));
@@ -169,8 +171,8 @@ class Reader : public detail::JsonReader {
   std::vector<double> numbers(const json& j, const std::string& pointer, std::size_t n,
                               const char* shape, const Range& range) const {
     if (!j.is_array() || j.size() != n) {
-      fail(pointer, std::string("expected ") + shape + " (" + std::to_string(n) +
-                        " numbers in " + range.text() + "), got " + describe(j));
+      fail(pointer, std::string("expected ") + shape + " (" + std::to_string(n) + " numbers in " +
+                        range.text() + "), got " + describe(j));
     }
     std::vector<double> v;
     for (std::size_t i = 0; i < n; ++i) v.push_back(number(j[i], child(pointer, i), range));
@@ -182,8 +184,7 @@ class Reader : public detail::JsonReader {
                            const geometry::GridSpec& g) const {
     if (!j.is_array() || j.size() != 2) {
       fail(pointer, "expected a cell [row, col] with row in [0, " + std::to_string(g.rows - 1) +
-                        "] and col in [0, " + std::to_string(g.cols - 1) + "], got " +
-                        describe(j));
+                        "] and col in [0, " + std::to_string(g.cols - 1) + "], got " + describe(j));
     }
     const auto row = integer(j[0], child(pointer, std::size_t{0}), 0, g.rows - 1);
     const auto col = integer(j[1], child(pointer, std::size_t{1}), 0, g.cols - 1);
@@ -192,8 +193,8 @@ class Reader : public detail::JsonReader {
 
   const json& array(const json& j, const std::string& pointer, const char* of,
                     std::size_t max_size) const {
-    const std::string expect = std::string("expected an array of at most ") +
-                               std::to_string(max_size) + " " + of;
+    const std::string expect =
+        std::string("expected an array of at most ") + std::to_string(max_size) + " " + of;
     if (!j.is_array()) fail(pointer, expect + ", got " + describe(j));
     if (j.size() > max_size) {
       fail(pointer, expect + ", got " + std::to_string(j.size()) + " elements");
@@ -207,16 +208,6 @@ using Obj = Reader::Obj;
 // ---------------------------------------------------------------------------------------------
 // Sections
 
-std::string cell_text(const geometry::MacroCell& c) {
-  // Appending (not "[" + to_string(...)) sidesteps a GCC 12 -Wrestrict false positive.
-  std::string s("[");
-  s += std::to_string(c.row);
-  s += ", ";
-  s += std::to_string(c.col);
-  s += "]";
-  return s;
-}
-
 geometry::GridSpec read_grid(const Reader& r, const json& j) {
   const Obj o(r, j, "/grid", {"rows", "cols", "cell_m", "fine"});
   geometry::GridSpec g;
@@ -226,7 +217,8 @@ geometry::GridSpec read_grid(const Reader& r, const json& j) {
   if (const json* v = o.find("cols")) {
     g.cols = static_cast<int>(r.integer(*v, o.at("cols"), 1, MissionLimits::max_rows));
   }
-  if (const json* v = o.find("cell_m")) g.cell_m = r.number(*v, o.at("cell_m"), {1.0, 1e5, false, false, "m"});
+  if (const json* v = o.find("cell_m"))
+    g.cell_m = r.number(*v, o.at("cell_m"), {1.0, 1e5, false, false, "m"});
   if (const json* f = o.find("fine")) {
     const Obj fo(r, *f, o.at("fine"), {"rows", "cols", "altitudes_m"});
     if (const json* v = fo.find("rows")) {
@@ -240,23 +232,25 @@ geometry::GridSpec read_grid(const Reader& r, const json& j) {
       const Range alt{0.0, 1e4, true, false, "m"};
       if (!v->is_array() || v->empty() || v->size() > MissionLimits::max_altitudes) {
         r.fail(p, "expected an array of 1 to " + std::to_string(MissionLimits::max_altitudes) +
-                      " altitudes in " + alt.text() + ", strictly increasing, got " +
-                      describe(*v));
+                      " altitudes in " + alt.text() + ", strictly increasing, got " + describe(*v));
       }
       g.altitudes_m.clear();
       for (std::size_t i = 0; i < v->size(); ++i) {
         const double a = r.number((*v)[i], child(p, i), alt);
         if (!g.altitudes_m.empty() && a <= g.altitudes_m.back()) {
           r.fail(child(p, i), "expected an altitude above the previous one (" +
-                                  fmt(g.altitudes_m.back()) + " m): altitudes must be strictly "
-                                  "increasing, got " + describe((*v)[i]));
+                                  fmt(g.altitudes_m.back()) +
+                                  " m): altitudes must be strictly "
+                                  "increasing, got " +
+                                  describe((*v)[i]));
         }
         g.altitudes_m.push_back(a);
       }
     }
   }
   // Bound the total before anyone allocates per-voxel storage.
-  const std::uint64_t voxels = static_cast<std::uint64_t>(g.rows) * static_cast<std::uint64_t>(g.cols) *
+  const std::uint64_t voxels = static_cast<std::uint64_t>(g.rows) *
+                               static_cast<std::uint64_t>(g.cols) *
                                static_cast<std::uint64_t>(g.fine_rows) *
                                static_cast<std::uint64_t>(g.fine_cols) * g.altitudes_m.size();
   if (voxels > MissionLimits::max_voxels) {
@@ -294,8 +288,9 @@ std::vector<geometry::MacroCell> read_cells(const Reader& r, const json& j, cons
     const auto c = r.cell(j[i], child(p, i), g);
     int& first = first_index[geometry::macro_index(g, c)];
     if (first >= 0) {
-      r.fail(child(p, i), "expected each cell once, got " + cell_text(c) + " again (first at " +
-                              child(p, static_cast<std::size_t>(first)) + ")");
+      r.fail(child(p, i), "expected each cell once, got " + geometry::to_string(c) +
+                              " again (first at " + child(p, static_cast<std::size_t>(first)) +
+                              ")");
     }
     first = static_cast<int>(i);
     cells.push_back(c);
@@ -312,7 +307,8 @@ std::vector<geometry::NoFlyZone> read_zones(const Reader& r, const json& j) {
   for (std::size_t i = 0; i < j.size(); ++i) {
     const Obj o(r, j[i], child(p, i), {"center_m", "radius_m", "top_m"});
     geometry::NoFlyZone z;
-    const auto c = r.numbers(o.require("center_m"), o.at("center_m"), 2, "a point [x, y]", kCoordinate);
+    const auto c =
+        r.numbers(o.require("center_m"), o.at("center_m"), 2, "a point [x, y]", kCoordinate);
     z.center_m = {c[0], c[1]};
     z.radius_m = r.number(o.require("radius_m"), o.at("radius_m"), {0.0, 1e6, true, false, "m"});
     z.top_m = r.number(o.require("top_m"), o.at("top_m"), {0.0, 1e5, true, false, "m"});
@@ -327,12 +323,14 @@ std::vector<geometry::Box> read_obstacles(const Reader& r, const json& j) {
   std::vector<geometry::Box> boxes;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const Obj o(r, j[i], child(p, i), {"min_m", "max_m"});
-    const auto lo = r.numbers(o.require("min_m"), o.at("min_m"), 3, "a point [x, y, z]", kCoordinate);
-    const auto hi = r.numbers(o.require("max_m"), o.at("max_m"), 3, "a point [x, y, z]", kCoordinate);
+    const auto lo =
+        r.numbers(o.require("min_m"), o.at("min_m"), 3, "a point [x, y, z]", kCoordinate);
+    const auto hi =
+        r.numbers(o.require("max_m"), o.at("max_m"), 3, "a point [x, y, z]", kCoordinate);
     for (std::size_t k = 0; k < 3; ++k) {
       if (hi[k] < lo[k]) {
-        r.fail(child(o.at("max_m"), k), "expected a value ≥ min_m[" + std::to_string(k) + "] = " +
-                                            fmt(lo[k]) + " m, got " + fmt(hi[k]));
+        r.fail(child(o.at("max_m"), k), "expected a value ≥ min_m[" + std::to_string(k) +
+                                            "] = " + fmt(lo[k]) + " m, got " + fmt(hi[k]));
       }
     }
     boxes.push_back({{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}});
@@ -349,8 +347,9 @@ std::filesystem::path read_octomap(const Reader& r, const json& j,
   path = path.lexically_normal();
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
-  const std::string got = describe(j) + (path.string() == name ? std::string()
-                                                                : " (resolved to " + path.string() + ")");
+  const std::string got =
+      describe(j) +
+      (path.string() == name ? std::string() : " (resolved to " + path.string() + ")");
   if (ec || !std::filesystem::exists(st)) {
     r.fail(p, "expected an existing OctoMap file (relative to the mission's folder), got " + got +
                   ": no such file");
@@ -365,7 +364,8 @@ std::filesystem::path read_octomap(const Reader& r, const json& j,
 }
 
 channel::RadioParams read_radio(const Reader& r, const json& j) {
-  const Obj o(r, j, "/radio", {"carrier_hz", "bandwidth_hz", "noise_dbm", "min_snr_db", "min_sinr_db"});
+  const Obj o(r, j, "/radio",
+              {"carrier_hz", "bandwidth_hz", "noise_dbm", "min_snr_db", "min_sinr_db"});
   channel::RadioParams radio;
   auto opt = [&](const char* key, double& field, const Range& range) {
     if (const json* v = o.find(key)) field = r.number(*v, o.at(key), range);
@@ -381,7 +381,8 @@ channel::RadioParams read_radio(const Reader& r, const json& j) {
     } else if (v->is_number()) {
       radio.min_sinr_db = r.number(*v, o.at("min_sinr_db"), range);
     } else {
-      r.fail(o.at("min_sinr_db"), "expected null or a number in " + range.text() + ", got " + describe(*v));
+      r.fail(o.at("min_sinr_db"),
+             "expected null or a number in " + range.text() + ", got " + describe(*v));
     }
   }
   return radio;
@@ -414,8 +415,8 @@ std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json
     const json& pos = o.require("position_m");
     const std::string pp = o.at("position_m");
     if (!pos.is_array() || pos.size() != 3) {
-      r.fail(pp, "expected a point [x, y, z] (x, y in " + kCoordinate.text() + ", z in [0, 100000] m), got " +
-                     describe(pos));
+      r.fail(pp, "expected a point [x, y, z] (x, y in " + kCoordinate.text() +
+                     ", z in [0, 100000] m), got " + describe(pos));
     }
     const double x = r.number(pos[0], child(pp, std::size_t{0}), kCoordinate);
     const double y = r.number(pos[1], child(pp, std::size_t{1}), kCoordinate);
@@ -434,12 +435,16 @@ CoarseConfig read_coarse(const Reader& r, const json& j) {
   CoarseConfig c;
   if (const json* v = o.find("method")) {
     const auto m = v->is_string() ? coarse_method_from_string(v->get<std::string>()) : std::nullopt;
-    if (!m) r.fail(o.at("method"), "expected \"paper\", \"energy\" or \"exact\", got " + describe(*v));
+    if (!m)
+      r.fail(o.at("method"), "expected \"paper\", \"energy\" or \"exact\", got " + describe(*v));
     c.method = *m;
   }
-  if (const json* v = o.find("episodes")) c.episodes = r.integer(*v, o.at("episodes"), 1, 1'000'000'000);
-  if (const json* v = o.find("gamma")) c.gamma = r.number(*v, o.at("gamma"), {0.0, 1.0, false, false, ""});
-  if (const json* v = o.find("alpha")) c.alpha = r.number(*v, o.at("alpha"), {0.0, 1.0, true, false, ""});
+  if (const json* v = o.find("episodes"))
+    c.episodes = r.integer(*v, o.at("episodes"), 1, 1'000'000'000);
+  if (const json* v = o.find("gamma"))
+    c.gamma = r.number(*v, o.at("gamma"), {0.0, 1.0, false, false, ""});
+  if (const json* v = o.find("alpha"))
+    c.alpha = r.number(*v, o.at("alpha"), {0.0, 1.0, true, false, ""});
   if (const json* rw = o.find("rewards")) {
     const Obj ro(r, *rw, o.at("rewards"), {"power_station", "regular", "destination", "no_fly"});
     const Range range{-1e9, 1e9, false, false, ""};
@@ -465,18 +470,18 @@ FineConfig read_fine(const Reader& r, const json& j) {
   return f;
 }
 
-
 Mission read_document(const Reader& r, const json& doc, const std::filesystem::path& source) {
-  const Obj o(r, doc, "",
-              {"name", "seed", "grid", "uav", "start", "destination", "power_stations",
-               "no_fly_cells", "no_fly_zones", "obstacles", "octomap", "radio", "base_stations",
-               "coarse", "fine"});
+  const Obj o(
+      r, doc, "",
+      {"name", "seed", "grid", "uav", "start", "destination", "power_stations", "no_fly_cells",
+       "no_fly_zones", "obstacles", "octomap", "radio", "base_stations", "coarse", "fine"});
   Mission m;
   m.source = source;
   if (const json* v = o.find("name")) m.name = r.string(*v, "/name", MissionLimits::max_name_bytes);
   if (const json* v = o.find("seed")) {
     if (!v->is_number_unsigned()) {
-      r.fail("/seed", "expected a non-negative integer (at most 18446744073709551615), got " + describe(*v));
+      r.fail("/seed",
+             "expected a non-negative integer (at most 18446744073709551615), got " + describe(*v));
     }
     m.seed = v->get<std::uint64_t>();
   }
@@ -487,9 +492,9 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   const auto& g = m.grid;
   auto default_cell = [&](const char* key, const geometry::MacroCell& c) {
     if (!geometry::contains(g, c)) {
-      r.fail("", std::string("missing field \"") + key + "\": its default " + cell_text(c) +
-                     " lies outside the " + std::to_string(g.rows) + "×" + std::to_string(g.cols) +
-                     " grid");
+      r.fail("", std::string("missing field \"") + key + "\": its default " +
+                     geometry::to_string(c) + " lies outside the " + std::to_string(g.rows) + "×" +
+                     std::to_string(g.cols) + " grid");
     }
   };
   if (const json* v = o.find("start")) {
@@ -503,23 +508,27 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
     default_cell("destination", m.destination);
   }
   if (m.destination == m.start) {
-    r.fail("/destination", "expected a cell other than the start " + cell_text(m.start) + ", got " +
-                               cell_text(m.destination));
+    r.fail("/destination", "expected a cell other than the start " + geometry::to_string(m.start) +
+                               ", got " + geometry::to_string(m.destination));
   }
-  if (const json* v = o.find("no_fly_cells")) m.no_fly_cells = read_cells(r, *v, "/no_fly_cells", g);
+  if (const json* v = o.find("no_fly_cells"))
+    m.no_fly_cells = read_cells(r, *v, "/no_fly_cells", g);
   for (std::size_t i = 0; i < m.no_fly_cells.size(); ++i) {
     const auto& c = m.no_fly_cells[i];
     if (c == m.start || c == m.destination) {
       r.fail(child("/no_fly_cells", i), std::string("expected a cell other than the ") +
                                             (c == m.start ? "start " : "destination ") +
-                                            cell_text(c) + ", got " + cell_text(c));
+                                            geometry::to_string(c) + ", got " +
+                                            geometry::to_string(c));
     }
   }
-  if (const json* v = o.find("power_stations")) m.power_stations = read_cells(r, *v, "/power_stations", g);
+  if (const json* v = o.find("power_stations"))
+    m.power_stations = read_cells(r, *v, "/power_stations", g);
   for (std::size_t i = 0; i < m.power_stations.size(); ++i) {
     if (m.is_no_fly_cell(m.power_stations[i])) {
       r.fail(child("/power_stations", i), "expected a cell that is not a no-fly cell, got " +
-                                              cell_text(m.power_stations[i]) + " (listed in /no_fly_cells)");
+                                              geometry::to_string(m.power_stations[i]) +
+                                              " (listed in /no_fly_cells)");
     }
   }
   if (const json* v = o.find("no_fly_zones")) m.no_fly_zones = read_zones(r, *v);
@@ -597,7 +606,8 @@ json parse_strict(const Reader& r, std::string_view text) {
   } catch (const json::parse_error& e) {
     // what() = "[json.exception.parse_error.101] parse error at line 1, column 5: ...".
     std::string what = e.what();
-    if (const auto pos = what.find("] "); what.starts_with("[json.exception") && pos != std::string::npos) {
+    if (const auto pos = what.find("] ");
+        what.starts_with("[json.exception") && pos != std::string::npos) {
       what = what.substr(pos + 2);
     }
     r.fail("", "not valid JSON: " + what + " (byte " + std::to_string(e.byte) + ")");
@@ -608,10 +618,12 @@ json parse_strict(const Reader& r, std::string_view text) {
     const std::string p = pointer_of(frames);
     std::string what = e.what();
     std::string literal = "a number outside the range of a double";
-    if (const auto q0 = what.find('\''), q1 = what.rfind('\''); q0 != std::string::npos && q1 > q0) {
+    if (const auto q0 = what.find('\''), q1 = what.rfind('\'');
+        q0 != std::string::npos && q1 > q0) {
       literal = what.substr(q0 + 1, q1 - q0 - 1);
     }
-    r.fail(p, "expected a finite number (magnitude at most 1.7976931348623157e308), got " + literal);
+    r.fail(p,
+           "expected a finite number (magnitude at most 1.7976931348623157e308), got " + literal);
   } catch (const json::exception& e) {
     r.fail("", std::string("not valid JSON: ") + e.what());
   }
@@ -638,12 +650,14 @@ Mission read_mission(const std::filesystem::path& file) {
   const auto st = std::filesystem::status(file, ec);
   if (ec || !std::filesystem::exists(st)) r.fail("", "cannot open the mission file: no such file");
   if (std::filesystem::is_directory(st)) r.fail("", "is a directory, expected a mission JSON file");
-  if (!std::filesystem::is_regular_file(st)) r.fail("", "not a regular file, expected a mission JSON file");
+  if (!std::filesystem::is_regular_file(st))
+    r.fail("", "not a regular file, expected a mission JSON file");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) r.fail("", "cannot read the mission file: " + ec.message());
   if (size > MissionLimits::max_file_bytes) {
-    r.fail("", "expected a mission file of at most " + std::to_string(MissionLimits::max_file_bytes) +
-                   " bytes, got " + std::to_string(size));
+    r.fail("", "expected a mission file of at most " +
+                   std::to_string(MissionLimits::max_file_bytes) + " bytes, got " +
+                   std::to_string(size));
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) r.fail("", "cannot read the mission file: permission denied or I/O error");
@@ -660,7 +674,8 @@ double battery_range_cells(const Mission& m) {
 int battery_range_moves(const Mission& m) {
   // 1e-9 absorbs the rounding of 800/60 · 600 / 800 (exactly 10) without turning 9.99975 into 10.
   const double cells = battery_range_cells(m);
-  const double capped = std::min(cells + 1e-9, static_cast<double>(std::numeric_limits<int>::max()));
+  const double capped =
+      std::min(cells + 1e-9, static_cast<double>(std::numeric_limits<int>::max()));
   return static_cast<int>(std::floor(capped));
 }
 

@@ -20,16 +20,17 @@ namespace uavplan::mission {
 
 /// Size limits the reader enforces (a 10^6 × 10^6 grid is refused with a message, never allocated).
 struct MissionLimits {
-  static constexpr int max_rows = 2000;          ///< macro rows and columns each
-  static constexpr int max_fine = 200;           ///< fine rows and columns each
-  static constexpr int max_altitudes = 32;       ///< fine altitude levels
-  static constexpr std::uint64_t max_voxels = 1'000'000'000;  ///< rows·cols·fine.rows·fine.cols·levels
+  static constexpr int max_rows = 2000;     ///< macro rows and columns each
+  static constexpr int max_fine = 200;      ///< fine rows and columns each
+  static constexpr int max_altitudes = 32;  ///< fine altitude levels
+  static constexpr std::uint64_t max_voxels =
+      1'000'000'000;  ///< rows·cols·fine.rows·fine.cols·levels
   static constexpr std::size_t max_zones = 10'000;
   static constexpr std::size_t max_obstacles = 100'000;
   static constexpr std::size_t max_base_stations = 1'000;
   static constexpr std::size_t max_name_bytes = 200;
   static constexpr std::uintmax_t max_file_bytes = 16u * 1024u * 1024u;  ///< bounds parse memory
-  static constexpr int max_json_depth = 32;      ///< nesting of arrays/objects in the document
+  static constexpr int max_json_depth = 32;  ///< nesting of arrays/objects in the document
 };
 
 /// Reads and validates a mission file. Throws InputError for a missing, unreadable or

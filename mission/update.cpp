@@ -20,19 +20,13 @@ constexpr const char* kKeys[] = {"move_base_stations", "remove_base_stations", "
 
 using detail::describe;
 
-std::string cell_text(const geometry::MacroCell& c) {
-  std::ostringstream s;
-  s << '[' << c.row << ", " << c.col << ']';
-  return s.str();
-}
-
 // The mission reader validates a list exactly as in a mission file: wrap the list into a mission
 // document with the mission's grid and end cells, parse it, and move the pointer of any error
 // from the mission field to the update field ("/no_fly_zones/2/top_m" →
 // "/add_no_fly_zones/2/top_m").
 Mission read_as_mission(const Mission& m, const std::string& mission_key,
-                                 const std::string& update_key, const json& list,
-                                 const std::filesystem::path& source) {
+                        const std::string& update_key, const json& list,
+                        const std::filesystem::path& source) {
   json doc;
   doc["grid"] = {{"rows", m.grid.rows},
                  {"cols", m.grid.cols},
@@ -143,8 +137,7 @@ MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& 
       u.move_base_stations.push_back({id, {}});
       stations.push_back({{"id", id}, {"position_m", a[i]["position_m"]}});
     }
-    const Mission w =
-        read_as_mission(m, "base_stations", "move_base_stations", stations, src);
+    const Mission w = read_as_mission(m, "base_stations", "move_base_stations", stations, src);
     for (std::size_t i = 0; i < w.base_stations.size(); ++i) {
       u.move_base_stations[i].position_m = w.base_stations[i].position_m;
     }
@@ -181,7 +174,7 @@ MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& 
       const auto& c = u.add_no_fly_cells[i];
       if (m.is_power_station(c)) {
         fail(src, "/add_no_fly_cells/" + std::to_string(i),
-             "expected a cell that is not a power station, got " + cell_text(c));
+             "expected a cell that is not a power station, got " + geometry::to_string(c));
       }
     }
   }
@@ -229,7 +222,8 @@ Mission apply_update(const Mission& m, const MapUpdate& u) {
   for (const auto& c : u.add_no_fly_cells) {
     if (!geometry::contains(m.grid, c) || c == m.start || c == m.destination ||
         m.is_power_station(c)) {
-      throw std::invalid_argument("apply_update: cell " + cell_text(c) + " cannot become no-fly");
+      throw std::invalid_argument("apply_update: cell " + geometry::to_string(c) +
+                                  " cannot become no-fly");
     }
     if (!out.is_no_fly_cell(c)) out.no_fly_cells.push_back(c);
   }

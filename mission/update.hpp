@@ -6,8 +6,8 @@
 // The update file (JSON, every key optional; docs/replan.md):
 //   { "move_base_stations":   [ { "id": "a1", "position_m": [x, y, z] } ],
 //     "remove_base_stations": [ "g3" ],
-//     "add_base_stations":    [ { "id": ..., "type": ..., "position_m": ..., "tx_power_dbm": ... } ],
-//     "add_no_fly_zones":     [ { "center_m": [x, y], "radius_m": r, "top_m": h } ],
+//     "add_base_stations":    [ { "id": ..., "type": ..., "position_m": ..., "tx_power_dbm": ... }
+//     ], "add_no_fly_zones":     [ { "center_m": [x, y], "radius_m": r, "top_m": h } ],
 //     "add_no_fly_cells":     [ [r, c] ],
 //     "add_obstacles":        [ { "min_m": [x, y, z], "max_m": [x, y, z] } ] }
 #pragma once

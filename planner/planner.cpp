@@ -40,13 +40,6 @@ MacroCell to_geometry(const coarse::Cell& c) { return {c.row, c.col}; }
 Move to_geometry(coarse::Move m) { return static_cast<Move>(static_cast<int>(m)); }
 coarse::Move to_coarse(Move m) { return static_cast<coarse::Move>(static_cast<int>(m)); }
 
-std::string cell_str(const MacroCell& c) {
-  // (Built with a stream: GCC 12's -Wrestrict misfires on "literal" + std::to_string.)
-  std::ostringstream s;
-  s << '[' << c.row << ", " << c.col << ']';
-  return s.str();
-}
-
 // The move that leads from a to its 4-neighbour b.
 Move move_between(const MacroCell& a, const MacroCell& b) {
   if (b.row == a.row - 1) return Move::U;
@@ -62,7 +55,6 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // Hub fields: least fine energy from a cell's hub to every voxel (forward) and from every voxel
@@ -81,7 +73,8 @@ struct Seed {
   double time_s;
 };
 
-double move_time_s(const GridSpec& g, const Voxel& a, const Voxel& b, const mission::UavParams& uav) {
+double move_time_s(const GridSpec& g, const Voxel& a, const Voxel& b,
+                   const mission::UavParams& uav) {
   return (geometry::voxel_center_M(g, a) - geometry::voxel_center_M(g, b)).norm() / uav.speed_mps;
 }
 
@@ -250,7 +243,8 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     cf.to_hub = on_faces(energy_field(mdp, seeds, true, m.uav), g);
   }
   const fine::FineMdp mdp(map, q, m.uav);
-  if (!is_start && !air_entry) cf.from_hub = on_faces(energy_field(mdp, hub_seeds, false, m.uav), g);
+  if (!is_start && !air_entry)
+    cf.from_hub = on_faces(energy_field(mdp, hub_seeds, false, m.uav), g);
   if (!is_dest) cf.to_hub = on_faces(energy_field(mdp, hub_seeds, true, m.uav), g);
   return cf;
 }
@@ -330,8 +324,8 @@ class RouteRefiner {
         if (exits[i].empty()) {
           out.failure = RefineFailure::move_blocked;
           out.failed_index = static_cast<int>(i);
-          out.reason = "no fine crossing from " + cell_str(cells[i]) + " into " +
-                       cell_str(cells[i + 1]) + " connects to the rest of the route";
+          out.reason = "no fine crossing from " + geometry::to_string(cells[i]) + " into " +
+                       geometry::to_string(cells[i + 1]) + " connects to the rest of the route";
           return out;
         }
         reach = reach_set(map, exits[i], false, m_.uav);
@@ -343,7 +337,7 @@ class RouteRefiner {
         if (valid_pad[i].empty()) {
           out.failure = i == k ? RefineFailure::landing : RefineFailure::move_blocked;
           out.failed_index = static_cast<int>(i);
-          out.reason = "the pad of power station " + cell_str(cells[i]) +
+          out.reason = "the pad of power station " + geometry::to_string(cells[i]) +
                        " does not connect to the way on";
           return out;
         }
@@ -352,7 +346,8 @@ class RouteRefiner {
       valid_entry[i] = std::move(reach);
       if (i == k && voxels_where(g_, valid_entry[i]).empty()) {
         out.failure = RefineFailure::landing;
-        out.reason = "no landing is possible at the destination pad " + cell_str(cells[i]);
+        out.reason =
+            "no landing is possible at the destination pad " + geometry::to_string(cells[i]);
         return out;
       }
     }
@@ -373,7 +368,7 @@ class RouteRefiner {
         if (to_pad.status != fine::FineStatus::found) {
           out.failure = entry ? RefineFailure::move_blocked : RefineFailure::takeoff;
           out.failed_index = static_cast<int>(i) - 1;
-          out.reason = "cannot reach the pad of " + cell_str(cells[i]);
+          out.reason = "cannot reach the pad of " + geometry::to_string(cells[i]);
           return out;
         }
         out.pieces.push_back({cells[i], static_cast<int>(i), to_pad.waypoints_W, true});
@@ -390,11 +385,12 @@ class RouteRefiner {
       if (path.status != fine::FineStatus::found) {
         out.failure = !entry && !recharge[i] ? RefineFailure::takeoff : RefineFailure::move_blocked;
         out.failed_index = static_cast<int>(i) - 1;
-        out.reason = "the fine level finds no way through " + cell_str(cells[i]);
+        out.reason = "the fine level finds no way through " + geometry::to_string(cells[i]);
         if (out.failed_index < 0) {
-          out.reason = first_entry ? "no way on from the UAV's position in " + cell_str(cells[i])
-                                   : "no take-off from the start pad " + cell_str(cells[i]) +
-                                         " leads on";
+          out.reason =
+              first_entry
+                  ? "no way on from the UAV's position in " + geometry::to_string(cells[i])
+                  : "no take-off from the start pad " + geometry::to_string(cells[i]) + " leads on";
         }
         return out;
       }
@@ -528,7 +524,8 @@ coarse::MacroMap mission_kinds_map(const mission::Mission& m) {
                        coarse::UniformCosts{g.cell_m, m.uav.speed_mps, m.uav.endurance_s});
   map.set_endpoints(to_coarse(m.start), to_coarse(m.destination));
   for (const MacroCell& c : m.power_stations) {
-    if (c != m.destination && c != m.start) map.set_kind(to_coarse(c), coarse::CellKind::power_station);
+    if (c != m.destination && c != m.start)
+      map.set_kind(to_coarse(c), coarse::CellKind::power_station);
   }
   for (const MacroCell& c : m.no_fly_cells) map.set_kind(to_coarse(c), coarse::CellKind::no_fly);
   map.set_recharge_s(m.uav.recharge_s);
@@ -554,9 +551,15 @@ coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMet
                                    std::uint64_t seed) {
   coarse::CoarseParams p;
   switch (method) {
-    case mission::CoarseMethod::paper: p.method = coarse::Method::paper; break;
-    case mission::CoarseMethod::energy: p.method = coarse::Method::energy; break;
-    case mission::CoarseMethod::exact: p.method = coarse::Method::exact; break;
+    case mission::CoarseMethod::paper:
+      p.method = coarse::Method::paper;
+      break;
+    case mission::CoarseMethod::energy:
+      p.method = coarse::Method::energy;
+      break;
+    case mission::CoarseMethod::exact:
+      p.method = coarse::Method::exact;
+      break;
   }
   p.paper.rewards = {m.coarse.rewards.power_station, m.coarse.rewards.regular,
                      m.coarse.rewards.destination, m.coarse.rewards.no_fly};
@@ -578,7 +581,7 @@ coarse::MacroMap coarse_only_map(const mission::Mission& m, std::vector<std::str
     if (!uncovered[i] || endpoint(m, c) || m.is_no_fly_cell(c)) continue;
     map.set_kind(to_coarse(c), coarse::CellKind::no_fly);
     ++count;
-    list += ' ' + cell_str(c);
+    list += ' ' + geometry::to_string(c);
   }
   if (notes && count > 0) {
     notes->push_back(std::to_string(count) +
@@ -645,7 +648,8 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       for (const MacroCell& c : {m.start, m.destination}) {
         if (uncovered_cells(m)[geometry::macro_index(g, c)]) {
           res.plan.feasible = false;
-          res.plan.reason = "cell " + cell_str(c) + " (" + (c == m.start ? "start" : "destination") +
+          res.plan.reason = "cell " + geometry::to_string(c) + " (" +
+                            (c == m.start ? "start" : "destination") +
                             ") has no covered voxel at any altitude";
           return res;
         }
@@ -667,8 +671,9 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     // Uniform costs (SPEC --coarse-only accounting): every macro move draws the same energy.
     res.plan.summary.energy = r.moves() * (g.cell_m / (m.uav.speed_mps * m.uav.endurance_s));
     res.plan.summary.min_battery = r.min_battery;
-    res.plan.summary.recharges = static_cast<int>(std::count_if(
-        res.plan.route.begin(), res.plan.route.end(), [](const plan::RouteStep& s) { return s.recharge; }));
+    res.plan.summary.recharges =
+        static_cast<int>(std::count_if(res.plan.route.begin(), res.plan.route.end(),
+                                       [](const plan::RouteStep& s) { return s.recharge; }));
     res.plan.summary.coarse_steps = r.moves();
     return res;
   }
@@ -709,7 +714,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     if (!air_entry) {
       std::ostringstream why;
       why << "at t = " << opt.airborne->t_s << " s the UAV at (" << p.x() << ", " << p.y() << ", "
-          << p.z() << ") m in cell " << cell_str(cur)
+          << p.z() << ") m in cell " << geometry::to_string(cur)
           << " reaches no free voxel of its cell in a straight free segment";
       if (const std::uint8_t r = space.point_reasons(p); r != 0) {
         why << " (its position is no longer free: reasons 0x" << std::hex << int{r} << std::dec
@@ -730,12 +735,13 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
   const CellFields& start_f = fw.fields[geometry::macro_index(g, m.start)];
   const CellFields& dest_f = fw.fields[geometry::macro_index(g, m.destination)];
   if (!air && (start_f.hub.empty() || !start_f.takeoff_ok)) {
-    res.plan.reason = "no take-off is possible at the start pad " + cell_str(m.start) +
+    res.plan.reason = "no take-off is possible at the start pad " + geometry::to_string(m.start) +
                       " (blocked or uncovered from the ground to the first altitude)";
     return res;
   }
   if (dest_f.hub.empty() || !dest_f.landing_ok) {
-    res.plan.reason = "no landing is possible at the destination pad " + cell_str(m.destination) +
+    res.plan.reason = "no landing is possible at the destination pad " +
+                      geometry::to_string(m.destination) +
                       " (blocked or uncovered from the first altitude to the ground)";
     return res;
   }
@@ -751,24 +757,24 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
                                              [](std::uint8_t r) { return r == fine::kUncovered; });
       if (coverage_only) {
         ++uncovered_count;
-        uncovered_list += (uncovered_list.empty() ? "" : " ") + cell_str(c);
+        uncovered_list += (uncovered_list.empty() ? "" : " ") + geometry::to_string(c);
       } else {
-        res.stats.notes.push_back("cell " + cell_str(c) + " is impassable: " +
-                                  fine::summary(fw.maps[i]));
+        res.stats.notes.push_back("cell " + geometry::to_string(c) +
+                                  " is impassable: " + fine::summary(fw.maps[i]));
       }
       continue;
     }
     if (map.is_power_station(cc) && c != m.start && fw.fields[i].pad_free.empty()) {
       map.set_kind(cc, coarse::CellKind::regular);
-      res.stats.notes.push_back("power station " + cell_str(c) +
+      res.stats.notes.push_back("power station " + geometry::to_string(c) +
                                 " is unusable: every voxel over its pad is no-fly");
     }
   }
   if (uncovered_count > 0) {
-    res.stats.notes.insert(res.stats.notes.begin(),
-                           std::to_string(uncovered_count) +
-                               " cells are no-fly for the coarse level: no voxel is covered: " +
-                               uncovered_list);
+    res.stats.notes.insert(
+        res.stats.notes.begin(),
+        std::to_string(uncovered_count) +
+            " cells are no-fly for the coarse level: no voxel is covered: " + uncovered_list);
   }
   for (std::size_t i = 0; i < fw.maps.size(); ++i) {
     const MacroCell c = geometry::macro_from_index(g, i);
@@ -914,9 +920,10 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       if (attempt >= opt.max_replans || v == 0) {
         res.plan.feasible = false;
         res.plan.reason = "the refined trajectory empties the battery before " +
-                          cell_str(cells[static_cast<std::size_t>(v)]) + " (minimum " +
-                          std::to_string(st.min_battery) + " < " + std::to_string(m.uav.min_battery) +
-                          ") after " + std::to_string(attempt) + " re-plan(s)";
+                          geometry::to_string(cells[static_cast<std::size_t>(v)]) + " (minimum " +
+                          std::to_string(st.min_battery) + " < " +
+                          std::to_string(m.uav.min_battery) + ") after " + std::to_string(attempt) +
+                          " re-plan(s)";
         return res;
       }
       const double ratio = std::max(1.05, 1.02 * real / std::max(estimate, 1e-12));
@@ -927,10 +934,10 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
         map.set_energy(c, mv, map.energy(c, mv) * ratio);
       }
       std::ostringstream note;
-      note << "re-plan " << attempt + 1 << ": leg " << cell_str(cells[static_cast<std::size_t>(a)])
-           << " -> " << cell_str(cells[static_cast<std::size_t>(v)]) << " needs " << real
-           << " of a battery, the coarse level assumed " << estimate << "; costs raised x"
-           << ratio;
+      note << "re-plan " << attempt + 1 << ": leg "
+           << geometry::to_string(cells[static_cast<std::size_t>(a)]) << " -> "
+           << geometry::to_string(cells[static_cast<std::size_t>(v)]) << " needs " << real
+           << " of a battery, the coarse level assumed " << estimate << "; costs raised x" << ratio;
       res.stats.notes.push_back(note.str());
       ++res.stats.replans;
       continue;

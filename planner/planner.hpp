@@ -11,14 +11,13 @@
 // Units: energy in full batteries, time in seconds, metres, world frame.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "coarse/coarse.hpp"
 #include "mission/mission.hpp"
@@ -88,7 +87,8 @@ struct PlannerResult {
 /// (cell_m/(speed·endurance), cell_m/speed), the mission's power stations, no-fly cells, plus
 /// (issue #3 §1) macro cells in which no voxel centre is covered at any altitude when base
 /// stations are listed. Reasons for cells made no-fly are appended to `notes` when given.
-coarse::MacroMap coarse_only_map(const mission::Mission& m, std::vector<std::string>* notes = nullptr);
+coarse::MacroMap coarse_only_map(const mission::Mission& m,
+                                 std::vector<std::string>* notes = nullptr);
 
 /// The coarse parameters of a mission (paper rewards/episodes/γ/α; seeds from `seed`).
 coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMethod method,

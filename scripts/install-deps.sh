@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake pkg-config clang libclang-rt-14-dev
+  build-essential cmake pkg-config clang libclang-rt-14-dev clang-format
   # required by the paper's system (see README)
   liboctomap-dev libfcl-dev libeigen3-dev libnlopt-cxx-dev libgtest-dev libgmock-dev libosmesa6-dev
   # JSON, CLI, PNG / 2D drawing, fonts for figure labels, benchmarks

@@ -39,8 +39,10 @@ int main() {
   for (int i = 0; i < 20; ++i) {
     const bool aerial = i % 5 == 4;
     std::string id = std::to_string(i);  // (GCC 12 warns falsely on "s" + to_string: -Wrestrict)
-    stations.push_back({id, aerial ? StationType::aerial : StationType::ground,
-                        {xy(rng), xy(rng), aerial ? 300.0 : 25.0}, 20.0});
+    stations.push_back({id,
+                        aerial ? StationType::aerial : StationType::ground,
+                        {xy(rng), xy(rng), aerial ? 300.0 : 25.0},
+                        20.0});
   }
   std::vector<Eigen::Vector3d> points;
   for (int r = 0; r < 400; ++r)
@@ -60,14 +62,15 @@ int main() {
   for (auto v : out) covered += v;
   const double t_sinr = median_seconds(7, [&] { with_sinr.covered_batch(points, out); });
   const double t_ref = median_seconds(3, [&] {
-    for (std::size_t i = 0; i < points.size(); ++i) out[i] = best_server(stations, points[i], radio).covered;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      out[i] = best_server(stations, points[i], radio).covered;
   });
   std::printf("coverage queries: %zu points x %zu stations (covered %.1f %%)\n", points.size(),
               stations.size(), 100.0 * static_cast<double>(covered) / n);
-  std::printf("  CoverageField SNR only : %8.2f ms  %6.2f M queries/s  (median of 7)\n", t_snr * 1e3,
-              n / t_snr / 1e6);
-  std::printf("  CoverageField with SINR: %8.2f ms  %6.2f M queries/s  (median of 7)\n", t_sinr * 1e3,
-              n / t_sinr / 1e6);
+  std::printf("  CoverageField SNR only : %8.2f ms  %6.2f M queries/s  (median of 7)\n",
+              t_snr * 1e3, n / t_snr / 1e6);
+  std::printf("  CoverageField with SINR: %8.2f ms  %6.2f M queries/s  (median of 7)\n",
+              t_sinr * 1e3, n / t_sinr / 1e6);
   std::printf("  best_server (log-domain reference): %8.2f ms  %6.2f M queries/s  (median of 3)\n",
               t_ref * 1e3, n / t_ref / 1e6);
   std::printf("  speed-up of the linear-domain field over the reference: %.1fx\n", t_ref / t_snr);

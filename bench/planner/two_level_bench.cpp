@@ -49,10 +49,11 @@ void bench(const mission::Mission& m, int runs, const char* label) {
   std::printf("  wall time: median %.2f s of %d runs (min %.2f, max %.2f)\n", wall[wall.size() / 2],
               runs, wall.front(), wall.back());
   const auto pct = [&](double x) { return total > 0 ? 100.0 * x / total : 0.0; };
-  std::printf("  share (last run): voxel maps %.2f s (%.0f %%), coarse map from fine %.2f s (%.0f %%), "
-              "coarse %.2f s (%.0f %%), refine %.2f s (%.0f %%), smoothing %.2f s (%.0f %%)\n",
-              s.voxel_maps_s, pct(s.voxel_maps_s), s.coarse_map_s, pct(s.coarse_map_s), s.coarse_s,
-              pct(s.coarse_s), s.refine_s, pct(s.refine_s), s.smooth_s, pct(s.smooth_s));
+  std::printf(
+      "  share (last run): voxel maps %.2f s (%.0f %%), coarse map from fine %.2f s (%.0f %%), "
+      "coarse %.2f s (%.0f %%), refine %.2f s (%.0f %%), smoothing %.2f s (%.0f %%)\n",
+      s.voxel_maps_s, pct(s.voxel_maps_s), s.coarse_map_s, pct(s.coarse_map_s), s.coarse_s,
+      pct(s.coarse_s), s.refine_s, pct(s.refine_s), s.smooth_s, pct(s.smooth_s));
   std::printf("  energy: voxel path %.4f -> smoothed %.4f batteries; fine fallbacks %d\n",
               s.energy_before_smoothing, s.energy_after_smoothing, s.fine_fallbacks);
   if (last.plan.feasible) {
@@ -62,7 +63,8 @@ void bench(const mission::Mission& m, int runs, const char* label) {
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                 rep.samples);
   }
-  std::printf("  peak memory so far (VmHWM): %.1f MiB\n", static_cast<double>(peak_rss_kib()) / 1024.0);
+  std::printf("  peak memory so far (VmHWM): %.1f MiB\n",
+              static_cast<double>(peak_rss_kib()) / 1024.0);
 }
 
 }  // namespace
@@ -91,9 +93,11 @@ int main(int argc, char** argv) {
   // which is what this bench shows next to the default mission's handful.
   for (int r = 0; r < 100; r += 3)
     for (int c = 0; c < 100; c += 3)
-      big.base_stations.push_back({std::to_string(r * 100 + c), channel::StationType::ground,
-                                   {(c + 1.5) * big.grid.cell_m, (r + 1.5) * big.grid.cell_m, 25.0},
-                                   m.base_stations.empty() ? 20.0 : m.base_stations[0].tx_power_dbm});
+      big.base_stations.push_back(
+          {std::to_string(r * 100 + c),
+           channel::StationType::ground,
+           {(c + 1.5) * big.grid.cell_m, (r + 1.5) * big.grid.cell_m, 25.0},
+           m.base_stations.empty() ? 20.0 : m.base_stations[0].tx_power_dbm});
   bench(big, 1, "100x100 grid");
   return 0;
 }

@@ -110,7 +110,8 @@ TEST(PlanCli, CoarseOnlyPlanHasNoTrajectoryAndVerifies) {
 TEST(PlanCli, InfeasibleMissionExitsOneAndStillWritesThePlanWithAReason) {
   TempDir dir;
   const fs::path mission = dir.write(
-      "m.json", uavplan::fixtures::small_mission_json(R"(, "no_fly_cells": [[3, 4], [4, 3], [3, 3]])"));
+      "m.json",
+      uavplan::fixtures::small_mission_json(R"(, "no_fly_cells": [[3, 4], [4, 3], [3, 3]])"));
   const fs::path plan = dir.path() / "plan.json";
   const CliResult r = run({"plan", mission.string(), "-o", plan.string(), "--coarse", "exact"});
   EXPECT_EQ(r.code, 1);
@@ -165,9 +166,9 @@ TEST(PlanCli, RenderAndPlanImagesWriteTheStandardSet) {
   const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
   const fs::path plan = dir.path() / "plan.json";
   const fs::path images = dir.path() / "images";
-  ASSERT_EQ(run({"plan", mission.string(), "-q", "-o", plan.string(), "--images", images.string()})
-                .code,
-            0);
+  ASSERT_EQ(
+      run({"plan", mission.string(), "-q", "-o", plan.string(), "--images", images.string()}).code,
+      0);
   for (const char* f : {"3d_overview.png", "3d_top.png", "policy.png", "battery.png",
                         "coverage.png", "convergence.png", "convergence.csv", "policy.txt"}) {
     EXPECT_TRUE(fs::exists(images / f)) << f;
@@ -202,8 +203,8 @@ TEST(PlanCli, SweepWritesCsvAndFigureAndRefusesBadRanges) {
                               out.string(), "--threads", "1", "-q"});
   EXPECT_EQ(same.out, r.out);  // independent of the thread count
   for (const char* bad : {"5:2", "x:3", "-1:2", "3"}) {
-    const CliResult b = run({"sweep", mission.string(), "--ps", bad, "--trials", "5", "-o",
-                             out.string()});
+    const CliResult b =
+        run({"sweep", mission.string(), "--ps", bad, "--trials", "5", "-o", out.string()});
     EXPECT_EQ(b.code, 2) << bad;
     EXPECT_THAT(b.err, HasSubstr("--ps: expected MIN:MAX")) << bad;
   }
@@ -218,7 +219,8 @@ TEST(PlanCli, ReplanOnAChangedMapAndVerifyBothHalves) {
   TempDir dir;
   const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
   const fs::path update = dir.write(
-      "u.json", R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
+      "u.json",
+      R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
   const fs::path plan = dir.path() / "plan.json";
   const fs::path replanned = dir.path() / "replanned.json";
   ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "-o", plan.string()}).code, 0);
@@ -238,11 +240,12 @@ TEST(PlanCli, ReplanOnAChangedMapAndVerifyBothHalves) {
   EXPECT_THAT(v.out, HasSubstr("no_fly_zone"));
   // Bad input: T beyond the plan, a bad update; no output file then.
   const fs::path none = dir.path() / "none.json";
-  CliResult b = run({"replan", mission.string(), plan.string(), update.string(), "--at-time",
-                     "1e6", "-o", none.string()});
+  CliResult b = run({"replan", mission.string(), plan.string(), update.string(), "--at-time", "1e6",
+                     "-o", none.string()});
   EXPECT_EQ(b.code, 2);
   EXPECT_EQ(count_lines(b.err), 1U);
-  const fs::path bad = dir.write("bad.json", R"({ "add_no_fly_zones": [ { "center_m": [1, 2] } ] })");
+  const fs::path bad =
+      dir.write("bad.json", R"({ "add_no_fly_zones": [ { "center_m": [1, 2] } ] })");
   b = run({"replan", mission.string(), plan.string(), bad.string(), "--at-time", "10", "-o",
            none.string()});
   EXPECT_EQ(b.code, 2);

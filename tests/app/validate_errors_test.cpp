@@ -18,9 +18,9 @@
 namespace {
 
 using nlohmann::json;
-using uavplan::testing::spec_example;
 using uavplan::testing::CliResult;
 using uavplan::testing::run;
+using uavplan::testing::spec_example;
 using uavplan::testing::TempDir;
 
 /// A mutation of SPEC's example mission, or raw text.
@@ -51,20 +51,33 @@ std::vector<Case> cases() {
       // --- not a JSON object
       {"Empty", raw(""), "empty file, expected a JSON object (a mission)"},
       {"OnlyWhitespace", raw(" \n\t "), "empty file, expected a JSON object (a mission)"},
-      {"NotJson", raw("hello"), "not valid JSON: parse error at line 1, column 1:",
+      {"NotJson",
+       raw("hello"),
+       "not valid JSON: parse error at line 1, column 1:",
        {"invalid literal", "(byte 1)"}},
-      {"Truncated", raw(R"({"name": "x", "grid": {"rows": 20)"),
-       "not valid JSON: parse error at line 1, column 34:", {"unexpected end of input", "(byte 34)"}},
-      {"TrailingGarbage", raw(R"({"seed": 1} x)"), "not valid JSON: parse error at line 1, column 13:",
+      {"Truncated",
+       raw(R"({"name": "x", "grid": {"rows": 20)"),
+       "not valid JSON: parse error at line 1, column 34:",
+       {"unexpected end of input", "(byte 34)"}},
+      {"TrailingGarbage",
+       raw(R"({"seed": 1} x)"),
+       "not valid JSON: parse error at line 1, column 13:",
        {"expected end of input", "(byte 13)"}},
-      {"NanLiteral", raw(R"({"uav": {"speed_mps": NaN}})"), "not valid JSON: parse error", {"(byte 23)"}},
-      {"InfinityLiteral", raw(R"({"uav": {"speed_mps": Infinity}})"), "not valid JSON: parse error",
+      {"NanLiteral",
+       raw(R"({"uav": {"speed_mps": NaN}})"),
+       "not valid JSON: parse error",
+       {"(byte 23)"}},
+      {"InfinityLiteral",
+       raw(R"({"uav": {"speed_mps": Infinity}})"),
+       "not valid JSON: parse error",
        {"(byte 23)"}},
       {"Comment", raw("{ // no comments in JSON\n}"), "not valid JSON: parse error", {"(byte 3)"}},
-      {"TopLevelArray", raw("[1, 2]"), "expected a JSON object (a mission) at the top level, got [1,2]"},
+      {"TopLevelArray", raw("[1, 2]"),
+       "expected a JSON object (a mission) at the top level, got [1,2]"},
       {"TopLevelString", raw(R"("mission")"),
        "expected a JSON object (a mission) at the top level, got \"mission\""},
-      {"DuplicateKey", raw(R"({"seed": 1, "seed": 2})"), "/seed: expected each field once, got \"seed\" twice"},
+      {"DuplicateKey", raw(R"({"seed": 1, "seed": 2})"),
+       "/seed: expected each field once, got \"seed\" twice"},
       {"DuplicateNestedKey", raw(R"({"base_stations": [{"id": "a", "position_m": [0, 0, 1]},
                                    {"id": "b", "id": "c"}]})"),
        "/base_stations/1/id: expected each field once, got \"id\" twice"},
@@ -74,7 +87,9 @@ std::vector<Case> cases() {
       // --- unknown fields
       {"UnknownFieldSuggestion", mutate([](json& m) { m["uav"]["sped_mps"] = 1; }),
        "/uav/sped_mps: unknown field; did you mean \"speed_mps\"?"},
-      {"UnknownTopLevelSuggestion", mutate([](json& m) { m["destinaton"] = json::array({2, 2}); }),
+      {"UnknownTopLevelSuggestion", mutate([](json& m) {
+         m["destinaton"] = json::array({2, 2});
+       }),
        "/destinaton: unknown field; did you mean \"destination\"?"},
       {"UnknownFieldList", mutate([](json& m) { m["fine"]["learning_rate"] = 0.5; }),
        "/fine/learning_rate: unknown field; expected one of: method"},
@@ -85,7 +100,8 @@ std::vector<Case> cases() {
       {"SpeedString", mutate([](json& m) { m["uav"]["speed_mps"] = "fast"; }),
        "/uav/speed_mps: expected a number in (0, 1000] m/s, got \"fast\""},
       {"SpeedHuge", raw(R"({"uav": {"speed_mps": 1e400}})"),
-       "/uav/speed_mps: expected a finite number (magnitude at most 1.7976931348623157e308), got 1e400"},
+       "/uav/speed_mps: expected a finite number (magnitude at most 1.7976931348623157e308), got "
+       "1e400"},
       {"HugeNumberInArray", raw(R"({"grid": {"fine": {"altitudes_m": [40, -1e999]}}})"),
        "/grid/fine/altitudes_m/1: expected a finite number (magnitude at most "
        "1.7976931348623157e308), got -1e999"},
@@ -97,8 +113,8 @@ std::vector<Case> cases() {
        "/uav/min_battery: expected a number in [0, 1) (fraction of a full battery), got 1.0"},
       {"SpecTxPowerExample", mutate([](json& m) {
          m["base_stations"].push_back({{"id", "g2"}, {"position_m", {0, 0, 25}}});
-         m["base_stations"].push_back({{"id", "g3"}, {"position_m", {0, 100, 25}},
-                                       {"tx_power_dbm", "abc"}});
+         m["base_stations"].push_back(
+             {{"id", "g3"}, {"position_m", {0, 100, 25}}, {"tx_power_dbm", "abc"}});
        }),
        "/base_stations/3/tx_power_dbm: expected a number in [-30, 60] dBm, got \"abc\""},
       {"TxPowerBool", mutate([](json& m) { m["base_stations"][0]["tx_power_dbm"] = true; }),
@@ -130,7 +146,9 @@ std::vector<Case> cases() {
       {"RowsHugeInteger", raw(R"({"grid": {"rows": 123456789012345678901234567890}})"),
        "/grid/rows: expected an integer in [1, 2000], got 1.2345678901234568e+29"},
       {"TooManyVoxels", mutate([](json& m) {
-         m["grid"] = {{"rows", 2000}, {"cols", 2000}, {"cell_m", 10},
+         m["grid"] = {{"rows", 2000},
+                      {"cols", 2000},
+                      {"cell_m", 10},
                       {"fine", {{"rows", 200}, {"cols", 200}, {"altitudes_m", {10, 20}}}}};
        }),
        "/grid: expected at most 1000000000 fine voxels in total "
@@ -140,13 +158,19 @@ std::vector<Case> cases() {
       {"CellSizeNegative", mutate([](json& m) { m["grid"]["cell_m"] = -800; }),
        "/grid/cell_m: expected a number in [1, 100000] m, got -800"},
       // --- altitudes
-      {"AltitudesNotIncreasing", mutate([](json& m) { m["grid"]["fine"]["altitudes_m"] = {40, 60, 60}; }),
+      {"AltitudesNotIncreasing", mutate([](json& m) {
+         m["grid"]["fine"]["altitudes_m"] = {40, 60, 60};
+       }),
        "/grid/fine/altitudes_m/2: expected an altitude above the previous one (60 m): altitudes "
        "must be strictly increasing, got 60"},
-      {"AltitudesDecreasing", mutate([](json& m) { m["grid"]["fine"]["altitudes_m"] = {80, 40}; }),
+      {"AltitudesDecreasing", mutate([](json& m) {
+         m["grid"]["fine"]["altitudes_m"] = {80, 40};
+       }),
        "/grid/fine/altitudes_m/1: expected an altitude above the previous one (80 m): altitudes "
        "must be strictly increasing, got 40"},
-      {"AltitudeZero", mutate([](json& m) { m["grid"]["fine"]["altitudes_m"] = {0, 40}; }),
+      {"AltitudeZero", mutate([](json& m) {
+         m["grid"]["fine"]["altitudes_m"] = {0, 40};
+       }),
        "/grid/fine/altitudes_m/0: expected a number in (0, 10000] m, got 0"},
       {"AltitudesEmpty", mutate([](json& m) { m["grid"]["fine"]["altitudes_m"] = json::array(); }),
        "/grid/fine/altitudes_m: expected an array of 1 to 32 altitudes in (0, 10000] m, strictly "
@@ -159,27 +183,45 @@ std::vector<Case> cases() {
        "/grid/fine/altitudes_m: expected an array of 1 to 32 altitudes in (0, 10000] m, strictly "
        "increasing, got an array of 33 elements"},
       // --- cells
-      {"StartRowOutOfRange", mutate([](json& m) { m["start"] = {20, 1}; }),
+      {"StartRowOutOfRange", mutate([](json& m) {
+         m["start"] = {20, 1};
+       }),
        "/start/0: expected an integer in [0, 19], got 20"},
-      {"DestinationColNegative", mutate([](json& m) { m["destination"] = {3, -1}; }),
+      {"DestinationColNegative", mutate([](json& m) {
+         m["destination"] = {3, -1};
+       }),
        "/destination/1: expected an integer in [0, 19], got -1"},
       {"StartWrongShape", mutate([](json& m) { m["start"] = {1}; }),
        "/start: expected a cell [row, col] with row in [0, 19] and col in [0, 19], got [1]"},
-      {"PowerStationOutOfRange", mutate([](json& m) { m["power_stations"][1] = {2, 20}; }),
+      {"PowerStationOutOfRange", mutate([](json& m) {
+         m["power_stations"][1] = {2, 20};
+       }),
        "/power_stations/1/1: expected an integer in [0, 19], got 20"},
       {"DefaultDestinationOutsideSmallGrid", raw(R"({"grid": {"rows": 5, "cols": 5}})"),
        "missing field \"destination\": its default [14, 14] lies outside the 5×5 grid"},
-      {"StartOnNoFlyCell", mutate([](json& m) { m["no_fly_cells"].push_back({1, 1}); }),
+      {"StartOnNoFlyCell", mutate([](json& m) {
+         m["no_fly_cells"].push_back({1, 1});
+       }),
        "/no_fly_cells/1: expected a cell other than the start [1, 1], got [1, 1]"},
-      {"DestinationOnNoFlyCell", mutate([](json& m) { m["no_fly_cells"] = {{14, 14}}; }),
+      {"DestinationOnNoFlyCell", mutate([](json& m) {
+         m["no_fly_cells"] = {{14, 14}};
+       }),
        "/no_fly_cells/0: expected a cell other than the destination [14, 14], got [14, 14]"},
-      {"DestinationIsStart", mutate([](json& m) { m["destination"] = {1, 1}; }),
+      {"DestinationIsStart", mutate([](json& m) {
+         m["destination"] = {1, 1};
+       }),
        "/destination: expected a cell other than the start [1, 1], got [1, 1]"},
-      {"DuplicatePowerStation", mutate([](json& m) { m["power_stations"].push_back({2, 2}); }),
+      {"DuplicatePowerStation", mutate([](json& m) {
+         m["power_stations"].push_back({2, 2});
+       }),
        "/power_stations/3: expected each cell once, got [2, 2] again (first at /power_stations/1)"},
-      {"DuplicateNoFlyCell", mutate([](json& m) { m["no_fly_cells"].push_back({13, 15}); }),
+      {"DuplicateNoFlyCell", mutate([](json& m) {
+         m["no_fly_cells"].push_back({13, 15});
+       }),
        "/no_fly_cells/1: expected each cell once, got [13, 15] again (first at /no_fly_cells/0)"},
-      {"PowerStationOnNoFlyCell", mutate([](json& m) { m["power_stations"].push_back({13, 15}); }),
+      {"PowerStationOnNoFlyCell", mutate([](json& m) {
+         m["power_stations"].push_back({13, 15});
+       }),
        "/power_stations/3: expected a cell that is not a no-fly cell, got [13, 15] (listed in "
        "/no_fly_cells)"},
       // --- stations, zones, obstacles, enums
@@ -190,10 +232,14 @@ std::vector<Case> cases() {
        "/base_stations/0/type: expected \"ground\" or \"aerial\", got \"satellite\""},
       {"StationMissingId", mutate([](json& m) { m["base_stations"][0].erase("id"); }),
        "/base_stations/0: missing required field \"id\""},
-      {"StationPositionShort", mutate([](json& m) { m["base_stations"][0]["position_m"] = {1, 2}; }),
+      {"StationPositionShort", mutate([](json& m) {
+         m["base_stations"][0]["position_m"] = {1, 2};
+       }),
        "/base_stations/0/position_m: expected a point [x, y, z] (x, y in [-10000000, 10000000] m, "
        "z in [0, 100000] m), got [1,2]"},
-      {"StationBelowGround", mutate([](json& m) { m["base_stations"][0]["position_m"] = {1, 2, -3}; }),
+      {"StationBelowGround", mutate([](json& m) {
+         m["base_stations"][0]["position_m"] = {1, 2, -3};
+       }),
        "/base_stations/0/position_m/2: expected a number in [0, 100000] m, got -3"},
       {"CoarseMethodBad", mutate([](json& m) { m["coarse"]["method"] = "sarsa"; }),
        "/coarse/method: expected \"paper\", \"energy\" or \"exact\", got \"sarsa\""},
@@ -207,9 +253,13 @@ std::vector<Case> cases() {
        "/no_fly_zones/0/radius_m: expected a number in (0, 1000000] m, got 0"},
       {"ZoneMissingTop", mutate([](json& m) { m["no_fly_zones"][0].erase("top_m"); }),
        "/no_fly_zones/0: missing required field \"top_m\""},
-      {"ObstacleInverted", mutate([](json& m) { m["obstacles"][0]["max_m"] = {1040, 900, 70}; }),
+      {"ObstacleInverted", mutate([](json& m) {
+         m["obstacles"][0]["max_m"] = {1040, 900, 70};
+       }),
        "/obstacles/0/max_m/1: expected a value ≥ min_m[1] = 1000 m, got 900"},
-      {"ObstaclesNotArray", mutate([](json& m) { m["obstacles"] = {{"min_m", 1}}; }),
+      {"ObstaclesNotArray", mutate([](json& m) {
+         m["obstacles"] = {{"min_m", 1}};
+       }),
        "/obstacles: expected an array of at most 100000 boxes, got {\"min_m\":1}"},
   };
 }
@@ -228,7 +278,8 @@ TEST_P(BadMission, ExitsTwoWithOneLineNamingFileFieldAndExpectation) {
     EXPECT_EQ(r.err, prefix + c.message + "\n");
   } else {
     EXPECT_EQ(r.err.rfind(prefix + c.message, 0), 0u) << r.err;
-    for (const auto& p : c.phrases) EXPECT_NE(r.err.find(p), std::string::npos) << p << " in " << r.err;
+    for (const auto& p : c.phrases)
+      EXPECT_NE(r.err.find(p), std::string::npos) << p << " in " << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
   }
 }
@@ -260,7 +311,8 @@ TEST(BadMissionFile, UnreadableFile) {
   std::filesystem::permissions(file, std::filesystem::perms::none);
   const CliResult r = run({"validate", file.string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, file.string() + ": cannot read the mission file: permission denied or I/O error\n");
+  EXPECT_EQ(r.err,
+            file.string() + ": cannot read the mission file: permission denied or I/O error\n");
 }
 
 TEST(BadMissionFile, OctomapMissing) {
@@ -284,7 +336,8 @@ TEST(BadMissionFile, OctomapIsADirectory) {
   const auto file = dir.write("m.json", m.dump());
   const CliResult r = run({"validate", file.string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, file.string() + ": /octomap: expected an OctoMap file, got \"maps\" (resolved to " +
+  EXPECT_EQ(r.err, file.string() +
+                       ": /octomap: expected an OctoMap file, got \"maps\" (resolved to " +
                        (dir.path() / "maps").string() + "): a directory\n");
 }
 
@@ -295,7 +348,8 @@ TEST(BadMissionFile, OctomapEmptyString) {
   const auto file = dir.write("m.json", m.dump());
   const CliResult r = run({"validate", file.string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, file.string() + ": /octomap: expected a non-empty string of at most 4096 bytes, got \"\"\n");
+  EXPECT_EQ(r.err, file.string() +
+                       ": /octomap: expected a non-empty string of at most 4096 bytes, got \"\"\n");
 }
 
 // --- usage errors: exit 2 with one line; --help exits 0

@@ -18,8 +18,8 @@
 namespace {
 
 using nlohmann::json;
-using uavplan::testing::spec_example;
 using uavplan::testing::CliResult;
+using uavplan::testing::spec_example;
 using uavplan::testing::TempDir;
 
 CliResult validate(const std::string& file) { return uavplan::testing::run({"validate", file}); }
@@ -39,9 +39,12 @@ TEST(ValidateSummary, DefaultMissionSummary) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_TRUE(has_line(r.out, kDefault + ": valid mission \"paper-like-16km\" (seed 1)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "grid        20 x 20 macro cells of 800 m = 16 x 16 km (256 km^2)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "fine grid   20 x 20 cells of 40 x 40 m per macro cell, 5 altitudes "
-                              "(40, 60, 80, 100, 120 m)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "grid        20 x 20 macro cells of 800 m = 16 x 16 km (256 km^2)"))
+      << r.out;
+  EXPECT_TRUE(has_line(r.out,
+                       "fine grid   20 x 20 cells of 40 x 40 m per macro cell, 5 altitudes "
+                       "(40, 60, 80, 100, 120 m)"))
+      << r.out;
   EXPECT_TRUE(has_line(r.out, "route       start [1, 1], destination [14, 14]")) << r.out;
   // 800/60 m/s × 600 s = 8000 m = 10 cells of 800 m (paper §II).
   EXPECT_NE(r.out.find("battery     10 macro moves per charge"), std::string::npos) << r.out;
@@ -68,7 +71,8 @@ TEST(ValidateSummary, NoBaseStationsMeansNoCoverageConstraint) {
   m.erase("base_stations");
   const CliResult r = validate(dir.write("m.json", m.dump()).string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(has_line(r.out, "coverage    no base stations: coverage is no constraint (SPEC)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "coverage    no base stations: coverage is no constraint (SPEC)"))
+      << r.out;
 }
 
 TEST(ValidateSummary, StationOutOfReachAtAltitudeSaysNone) {
@@ -102,7 +106,9 @@ TEST(ValidateSummary, CoveredFractionMatchesBestServerOracle) {
       }
     }
     // Points within rounding of a disc edge may differ: allow a few in 160 000.
-    EXPECT_NEAR(summary.levels[k].covered_fraction, static_cast<double>(covered) / 160000.0, 5.0 / 160000.0) << k;
+    EXPECT_NEAR(summary.levels[k].covered_fraction, static_cast<double>(covered) / 160000.0,
+                5.0 / 160000.0)
+        << k;
   }
 }
 

@@ -123,7 +123,7 @@ TEST(CoverageRadius, AgreesWithSnrTestOnDenseSample) {
     ++total;
   }
   EXPECT_EQ(agree, total);
-  EXPECT_GT(inside_count, 100);        // the sample actually straddles the disc
+  EXPECT_GT(inside_count, 100);  // the sample actually straddles the disc
   EXPECT_LT(inside_count, total - 100);
 }
 
@@ -156,7 +156,8 @@ TEST(CoverageField, BatchMatchesPointwiseAndBestServer) {
   RadioParams radio;
   radio.min_snr_db = 24.0;
   radio.min_sinr_db = 0.0;
-  std::vector<BaseStation> st{ground(1000, 1000), ground(5000, 3000, 25, 23),
+  std::vector<BaseStation> st{ground(1000, 1000),
+                              ground(5000, 3000, 25, 23),
                               {"a1", StationType::aerial, {3000, 6000, 300}, 20}};
   CoverageField field(st, radio);
   std::vector<Eigen::Vector3d> pts;
@@ -186,8 +187,10 @@ TEST(CoverageField, BucketedQueriesMatchTheFullScanWithManyStations) {
   std::vector<BaseStation> st;
   for (int i = 0; i < 200; ++i) {
     const bool aerial = i % 7 == 0;
-    st.push_back({std::to_string(i), aerial ? StationType::aerial : StationType::ground,
-                  {xy(rng), xy(rng), aerial ? 300.0 : 25.0}, dbm(rng)});
+    st.push_back({std::to_string(i),
+                  aerial ? StationType::aerial : StationType::ground,
+                  {xy(rng), xy(rng), aerial ? 300.0 : 25.0},
+                  dbm(rng)});
   }
   const CoverageField field(st, radio);
   std::uniform_real_distribution<double> wide(-3000.0, 23000.0), z(0.0, 400.0);
@@ -203,7 +206,8 @@ TEST(CoverageField, BucketedQueriesMatchTheFullScanWithManyStations) {
   // Right at a rim: the bucket lists must be conservative.
   for (const auto& s : st) {
     const double r = *coverage_radius_m(s, 60.0, radio);
-    const Eigen::Vector3d in = s.position_m + Eigen::Vector3d(r * (1 - 1e-7), 0.0, 60.0 - s.position_m.z());
+    const Eigen::Vector3d in =
+        s.position_m + Eigen::Vector3d(r * (1 - 1e-7), 0.0, 60.0 - s.position_m.z());
     EXPECT_TRUE(field.covered(in)) << s.id;
   }
 }
@@ -213,7 +217,8 @@ TEST(CoverageField, SegmentInOneBallAgreesWithBruteForce) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> xy(0.0, 12000.0);
   std::vector<BaseStation> st;
-  for (int i = 0; i < 40; ++i) st.push_back({std::to_string(i), StationType::ground, {xy(rng), xy(rng), 25.0}, 15.0});
+  for (int i = 0; i < 40; ++i)
+    st.push_back({std::to_string(i), StationType::ground, {xy(rng), xy(rng), 25.0}, 15.0});
   const CoverageField field(st, radio);
   const CoverageField few(std::vector<BaseStation>(st.begin(), st.begin() + 3), radio);
   std::uniform_real_distribution<double> step(-600.0, 600.0), z(20.0, 150.0);
@@ -224,8 +229,10 @@ TEST(CoverageField, SegmentInOneBallAgreesWithBruteForce) {
     for (const CoverageField* f : {&field, &few}) {
       bool expected = false;
       for (const auto& s : f->stations()) {
-        const double r2 = reference_snr_linear(s, radio) / std::pow(10.0, radio.min_snr_db / 10.0) * (1 - 1e-9);
-        expected |= (a - s.position_m).squaredNorm() <= r2 && (b - s.position_m).squaredNorm() <= r2;
+        const double r2 =
+            reference_snr_linear(s, radio) / std::pow(10.0, radio.min_snr_db / 10.0) * (1 - 1e-9);
+        expected |=
+            (a - s.position_m).squaredNorm() <= r2 && (b - s.position_m).squaredNorm() <= r2;
       }
       ASSERT_EQ(f->segment_in_one_ball(a, b), expected);
       yes += expected;

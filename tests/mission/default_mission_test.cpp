@@ -32,8 +32,8 @@ const Mission& default_mission() {
 /// BFS over (cell, macro moves left): a move costs one, a power station (the start included)
 /// refills to `range`, no-fly cells are never entered. `move_ok` can veto a move. Returns the
 /// number of moves of a shortest feasible route, or nullopt.
-std::optional<int> shortest_feasible_moves(const Mission& m, int range,
-                                           const std::function<bool(MacroCell, MacroCell)>& move_ok) {
+std::optional<int> shortest_feasible_moves(
+    const Mission& m, int range, const std::function<bool(MacroCell, MacroCell)>& move_ok) {
   const auto& g = m.grid;
   const auto idx = [&](MacroCell c, int e) {
     return geometry::macro_index(g, c) * static_cast<std::size_t>(range + 1) +
@@ -47,7 +47,8 @@ std::optional<int> shortest_feasible_moves(const Mission& m, int range,
     queue.pop_front();
     if (c == m.destination) return dist[idx(c, e)];
     if (e == 0) continue;
-    for (const auto mv : {geometry::Move::U, geometry::Move::D, geometry::Move::L, geometry::Move::R}) {
+    for (const auto mv :
+         {geometry::Move::U, geometry::Move::D, geometry::Move::L, geometry::Move::R}) {
       const MacroCell n = geometry::neighbour(c, mv);
       if (!geometry::contains(g, n) || m.is_no_fly_cell(n) || !move_ok(c, n)) continue;
       const int ne = m.is_power_station(n) ? range : e - 1;
@@ -140,7 +141,9 @@ TEST(DefaultMission, FeasibleAlongCoveredStraightMovesWithMargin) {
   // inside coverage, with two moves of battery to spare (range 8 of 10) for climbs and detours.
   const Mission& m = default_mission();
   const channel::CoverageField field(m.base_stations, m.radio);
-  const auto covered = [&](MacroCell a, MacroCell b) { return covered_straight_move(m, field, a, b); };
+  const auto covered = [&](MacroCell a, MacroCell b) {
+    return covered_straight_move(m, field, a, b);
+  };
   EXPECT_TRUE(shortest_feasible_moves(m, 8, covered).has_value());
   // Coverage matters: without it, shorter routes exist or the same; with it, at least as long.
   const auto free_moves = shortest_feasible_moves(m, 8, [](MacroCell, MacroCell) { return true; });

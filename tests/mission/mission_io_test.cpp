@@ -1,12 +1,13 @@
 // The mission reader on good input: defaults applied field by field (mission.hpp's initialisers),
 // SPEC's example read value by value, relative octomap paths resolved against the mission's
 // folder, InputError's parts, and the battery range in macro moves (SPEC --coarse-only).
+#include "mission/mission_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "mission/mission_io.hpp"
 #include "tests/mission/test_support.hpp"
 
 namespace {
@@ -84,8 +85,7 @@ TEST(MissionReader, SpecExampleValueByValue) {
   const Mission m = parse_mission(spec_example().dump(), "spec.json");
   EXPECT_EQ(m.name, "paper-16km");
   EXPECT_EQ(m.uav.speed_mps, 13.333333333333334);
-  EXPECT_EQ(m.power_stations,
-            (std::vector<geometry::MacroCell>{{1, 1}, {2, 2}, {14, 14}}));
+  EXPECT_EQ(m.power_stations, (std::vector<geometry::MacroCell>{{1, 1}, {2, 2}, {14, 14}}));
   EXPECT_EQ(m.no_fly_cells, (std::vector<geometry::MacroCell>{{13, 15}}));
   ASSERT_EQ(m.no_fly_zones.size(), 1u);
   EXPECT_EQ(m.no_fly_zones[0].center_m, Eigen::Vector2d(5200, 9100));

@@ -18,8 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using testing::scratch_dir;
+using ::testing::StartsWith;
 
 std::string slurp(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -201,7 +201,8 @@ std::string edited(const std::string& from, const std::string& to) {
 TEST(PlanIo, ReadErrorsNameThePointer) {
   {
     // A number beyond a double's range is refused while parsing: an InputError, not a crash.
-    const auto e = error_of(edited("\"battery\": 0.785, \"event\"", "\"battery\": 1e400, \"event\""));
+    const auto e =
+        error_of(edited("\"battery\": 0.785, \"event\"", "\"battery\": 1e400, \"event\""));
     EXPECT_EQ(e.pointer(), "");
     EXPECT_EQ(e.message(), "not a valid plan: number overflow parsing '1e400'");
   }

@@ -33,7 +33,8 @@ inline std::string small_mission_json(const std::string& extra = "") {
                        "tx_power_dbm": 10 },
                      { "id": "a1", "type": "aerial", "position_m": [1700, 1700, 150],
                        "tx_power_dbm": 10 } ]
-  )" + extra + "}";
+  )" + extra +
+         "}";
 }
 
 inline mission::Mission parse(const std::string& json) {

@@ -28,7 +28,8 @@ std::string random_mission_json(std::uint64_t seed) {
     << R"(, "grid": {"rows": 6, "cols": 6, "cell_m": 300, "fine": {"rows": 6, "cols": 6,
        "altitudes_m": [30, 60, 90]}},
        "uav": {"speed_mps": 10, "endurance_s": 150, "min_battery": 0.02, "recharge_s": 3},
-       "start": [)" << sr << ", " << sc << R"(], "destination": [)" << dr << ", " << dc << "],";
+       "start": [)"
+    << sr << ", " << sc << R"(], "destination": [)" << dr << ", " << dc << "],";
   j << R"("power_stations": [)";
   std::vector<std::pair<int, int>> used{{sr, sc}, {dr, dc}};
   auto fresh = [&](int& r, int& c) {
