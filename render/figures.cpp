@@ -95,11 +95,21 @@ void render_policy_map(const mission::Mission& m, std::span<const std::string> p
   auto cy = [&](int row) { return top + row * cell; };  // row 0 at the top, as in Fig. 2
 
   const Rgb8 regular_blue{52, 101, 164};
+  // Cells the planner made no-fly itself (no covered voxel, impassable at the fine level): 'X'
+  // in the policy but not in the mission's no_fly_cells. Shown apart from the paper's red cells.
+  const Rgb8 impassable_grey{150, 120, 120};
+  bool any_impassable = false;
   for (int r = 0; r < rows; ++r) {
     for (int col = 0; col < cols; ++col) {
       const geometry::MacroCell mc{r, col};
       Rgb8 fill = regular_blue;
       if (m.is_power_station(mc)) fill = p.power_station;
+      const bool x = !policy.empty() &&
+                     policy[static_cast<std::size_t>(r)][static_cast<std::size_t>(col)] == 'X';
+      if (x && !m.is_no_fly_cell(mc) && mc != m.destination) {
+        fill = impassable_grey;
+        any_impassable = true;
+      }
       if (m.is_no_fly_cell(mc)) fill = p.no_fly;
       if (mc == m.destination) fill = p.destination;
       cairo_rectangle(cr, cx(col), cy(r), cell, cell);
@@ -199,6 +209,12 @@ void render_policy_map(const mission::Mission& m, std::span<const std::string> p
       {"destination", Color::of(p.destination), LegendKind::patch, edge},
       {"start (framed)", {1, 1, 1, 1}, LegendKind::patch, {0.05, 0.05, 0.05, 1}},
   };
+  if (any_impassable) {
+    e.insert(e.begin() + 2,
+             {"no-fly: no coverage /", Color::of(impassable_grey), LegendKind::patch, edge});
+    e.insert(e.begin() + 3,
+             {"  impassable (planner)", {1, 1, 1, 0}, LegendKind::patch, {1, 1, 1, 0}});
+  }
   if (!route.empty()) {
     e.push_back({"route", route_col, LegendKind::patch, edge});
     e.push_back({"recharge stop", {1, 1, 1, 1}, LegendKind::marker, {0.05, 0.35, 0.1, 1}});
