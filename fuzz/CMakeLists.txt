@@ -8,8 +8,10 @@ endif()
 set(UAVPLAN_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                        -fno-omit-frame-pointer -g)
 
-add_executable(fuzz_mission_reader fuzz_mission_reader.cpp
-               ${PROJECT_SOURCE_DIR}/mission/mission.cpp ${PROJECT_SOURCE_DIR}/mission/mission_io.cpp)
+# Every source of uavplan_mission, taken from the target so that the list cannot fall behind.
+get_target_property(uavplan_mission_sources uavplan_mission SOURCES)
+list(TRANSFORM uavplan_mission_sources PREPEND ${PROJECT_SOURCE_DIR}/mission/)
+add_executable(fuzz_mission_reader fuzz_mission_reader.cpp ${uavplan_mission_sources})
 target_include_directories(fuzz_mission_reader PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
 target_link_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
