@@ -390,7 +390,8 @@ void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* 
   const bool has_traj = plan != nullptr && plan->trajectory.size() >= 2;
   if (has_traj) {
     e.push_back(
-        {"trajectory (colour: battery)", Color::of(battery_color(0.5)), detail::LegendKind::line});
+        {plan->coarse_only ? "coarse route (colour: battery)" : "trajectory (colour: battery)",
+         Color::of(battery_color(0.5)), detail::LegendKind::line});
     e.push_back({"recharge stop", {0.18, 0.65, 0.25, 1}, detail::LegendKind::marker});
   }
   const double ly = 58.0 * s;
@@ -484,9 +485,34 @@ Camera mission_camera(const mission::Mission& m, const RenderOptions& o) {
   return cam;
 }
 
+namespace {
+
+// A coarse-only plan has no trajectory: draw its route as the paper's macro moves, centre to
+// centre at the middle flight altitude, with the route's battery estimate and recharge stops.
+plan::Plan with_route_as_trajectory(const mission::Mission& m, const plan::Plan& p) {
+  plan::Plan shown = p;
+  const double z = middle_altitude_m(m);
+  for (std::size_t i = 0; i < p.route.size(); ++i) {
+    const Eigen::Vector2d c = geometry::macro_center_W(m.grid, p.route[i].cell);
+    plan::Waypoint w;
+    w.position_m = {c.x(), c.y(), z};
+    w.battery = p.route[i].battery;
+    if (p.route[i].recharge) w.event = plan::WaypointEvent::recharge;
+    shown.trajectory.push_back(w);
+  }
+  return shown;
+}
+
+}  // namespace
+
 void render_mission_3d(const mission::Mission& m, const plan::Plan* plan, const RenderOptions& o,
                        const std::filesystem::path& png) {
   const Camera cam = mission_camera(m, o);  // checks the options
+  plan::Plan route_shown;
+  if (plan != nullptr && plan->trajectory.empty() && plan->route.size() >= 2) {
+    route_shown = with_route_as_trajectory(m, *plan);
+    plan = &route_shown;
+  }
   const Scene scene = build_scene(m, plan, o);
   const int ss = o.supersample;
   const int gw = o.width_px * ss, gh = o.height_px * ss;

@@ -220,6 +220,31 @@ TEST_F(RenderTest, TopViewPixelsWhereTheCameraSays) {
   EXPECT_TRUE(ColorNear(img.at(px({25, 325, 30})), top, 3));
 }
 
+TEST_F(RenderTest, CoarseOnlyPlanDrawsItsRouteCentreToCentre) {
+  // No trajectory: the route is drawn through the macro-cell centres with its battery estimate.
+  const auto m = tiny_mission();
+  auto p = tiny_plan();
+  p.trajectory.clear();
+  p.coarse_only = true;
+  RenderOptions o = small(View::top);
+  o.width_px = 640;
+  o.height_px = 480;
+  const fs::path f = dir_ / "coarse_top.png";
+  render_mission_3d(m, &p, o, f);
+  const Png img(f);
+  ASSERT_TRUE(img.ok());
+  const Camera cam = mission_camera(m, o);
+  auto px = [&](Eigen::Vector3d q) { return cam.project(q)->head<2>().eval(); };
+  // Route cell [0, 1] (centre 150, 50) arrives with 0.8, [1, 1] (150, 150) with 0.7.
+  EXPECT_TRUE(ColorNear(img.at(px({150, 50, 20})), battery_color(0.80), 10));
+  EXPECT_TRUE(ColorNear(img.at(px({150, 150, 20})), battery_color(0.70), 10));
+  // Without a route nothing is drawn there: the ground tint of the regular cell shows.
+  p.route.clear();
+  render_mission_3d(m, &p, o, f);
+  const Png bare(f);
+  EXPECT_FALSE(ColorNear(bare.at(px({150, 50, 20})), battery_color(0.80), 10));
+}
+
 TEST_F(RenderTest, OverviewPixelsWhereTheCameraSays) {
   const auto m = tiny_mission();
   const auto p = tiny_plan();
