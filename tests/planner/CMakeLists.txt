@@ -4,3 +4,8 @@ uavplan_add_test(test_planner_random SOURCES planner_random_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission LABELS slow)
 uavplan_add_test(test_replan SOURCES replan_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission)
+
+# Not a test: writes the studies' missions as files for scripts/plan-digests.sh.
+add_executable(write_random_missions write_random_missions.cpp)
+target_link_libraries(write_random_missions PRIVATE uavplan::mission uavplan::warnings)
+target_include_directories(write_random_missions PRIVATE ${PROJECT_SOURCE_DIR})
