@@ -10,6 +10,10 @@ find_package(PkgConfig REQUIRED)
 # Never OpenGL::GL / libGL before OSMesa: glvnd would take every gl call and render black.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# GeographicLib: Debian's package ships pkg-config and a Find module, no CMake config package.
+# Imported targets' include directories are SYSTEM for their users.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+add_library(uavplan::geographiclib ALIAS PkgConfig::GEOGRAPHICLIB)
 
 # OctoMap's config exports plain variables and non-namespaced targets; wrap them so that its
 # headers are SYSTEM includes for everyone who links uavplan::octomap.
