@@ -14,6 +14,13 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Imported targets' include directories are SYSTEM for their users.
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 add_library(uavplan::geographiclib ALIAS PkgConfig::GEOGRAPHICLIB)
+# libcsv (RFC 4180 CSV, streaming, strict mode): one header and one library, no pkg-config file.
+find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(LIBCSV_LIBRARY csv REQUIRED)
+add_library(uavplan_libcsv INTERFACE)
+target_include_directories(uavplan_libcsv SYSTEM INTERFACE ${LIBCSV_INCLUDE_DIR})
+target_link_libraries(uavplan_libcsv INTERFACE ${LIBCSV_LIBRARY})
+add_library(uavplan::libcsv ALIAS uavplan_libcsv)
 
 # OctoMap's config exports plain variables and non-namespaced targets; wrap them so that its
 # headers are SYSTEM includes for everyone who links uavplan::octomap.

@@ -18,5 +18,5 @@ target_link_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
 # channel/geometry value types are header-only for what the reader uses except to_string etc.:
 # link their libraries (uninstrumented is fine: the reader does not call into them).
 target_link_libraries(fuzz_mission_reader PRIVATE uavplan::channel uavplan::geometry
-                      nlohmann_json::nlohmann_json uavplan::geographiclib
+                      nlohmann_json::nlohmann_json uavplan::geographiclib uavplan::libcsv
                       uavplan::warnings)

@@ -10,8 +10,8 @@ packages=(
   liboctomap-dev libfcl-dev libeigen3-dev libnlopt-cxx-dev libgtest-dev libgmock-dev libosmesa6-dev
   # JSON, CLI, PNG / 2D drawing, fonts for figure labels, benchmarks
   nlohmann-json3-dev libcli11-dev libcairo2-dev libpng-dev fonts-dejavu-core libbenchmark-dev
-  # geo-referencing: WGS84 <-> local ENU, geodesics
-  libgeographiclib-dev
+  # geo-referencing (WGS84 <-> local ENU, geodesics) and the station-file CSV parser
+  libgeographiclib-dev libcsv-dev
   # OMPL: benchmarks only (its CMake config names these Boost libraries without depending on them)
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 )
