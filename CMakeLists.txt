@@ -20,7 +20,7 @@ if(UAVPLAN_SANITIZE)
 endif()
 
 # Layers, leaves first; dependencies point down this list only (see DESIGN.md).
-set(UAVPLAN_LAYERS channel geometry coarse mission fine plan planner render app)
+set(UAVPLAN_LAYERS channel geometry coarse mission fine plan export planner render app)
 foreach(layer IN LISTS UAVPLAN_LAYERS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

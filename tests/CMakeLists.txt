@@ -31,6 +31,7 @@ if(UAVPLAN_CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/channel/*.[ch]pp ${PROJECT_SOURCE_DIR}/geometry/*.[ch]pp
        ${PROJECT_SOURCE_DIR}/coarse/*.[ch]pp ${PROJECT_SOURCE_DIR}/mission/*.[ch]pp
        ${PROJECT_SOURCE_DIR}/fine/*.[ch]pp ${PROJECT_SOURCE_DIR}/plan/*.[ch]pp
+       ${PROJECT_SOURCE_DIR}/export/*.[ch]pp
        ${PROJECT_SOURCE_DIR}/planner/*.[ch]pp ${PROJECT_SOURCE_DIR}/render/*.[ch]pp
        ${PROJECT_SOURCE_DIR}/app/*.[ch]pp ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp
        ${PROJECT_SOURCE_DIR}/bench/*.[ch]pp ${PROJECT_SOURCE_DIR}/fuzz/*.[ch]pp)
