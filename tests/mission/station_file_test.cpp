@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mission/mission_io.hpp"
 #include "tests/mission/test_support.hpp"
 
 namespace uavplan::mission {
@@ -346,6 +347,29 @@ TEST(StationFile, ManyRowsAcrossBlockBoundaries) {
   EXPECT_EQ(r.counts.duplicate, 5000u / 7);
   EXPECT_EQ(error_of(crlf + row_with(4, "-3")),
             "towers.csv:5002: cell: expected an integer in [0, 68719476735], got \"-3\"");
+}
+
+TEST(StationFile, ExampleTowerFileGivesTheDefaultMissionsGroundStations) {
+  // data/towers-example.csv (tests/mission/make_example_towers.cpp) over the default mission's
+  // area at SPEC's example origin: only the 10 ground stations survive the filters.
+  const Mission m = read_mission(UAVPLAN_SOURCE_DIR "/data/default.json");
+  StationFileFilter f;
+  f.radios = {"LTE", "NR"};
+  f.inside = [&](const Eigen::Vector2d& p) {
+    return geometry::macro_cell_of_checked(m.grid, p).has_value();
+  };
+  const auto r = read_opencellid(UAVPLAN_SOURCE_DIR "/data/towers-example.csv", kFrame, f,
+                                 "towers-example.csv");
+  EXPECT_EQ(r.counts, (StationFileCounts{300, 10, 120, 150, 20, true}));
+  EXPECT_EQ(summary_line(r.counts),
+            "300 rows: 10 kept inside the area, 290 skipped: other radio 120, outside 150, "
+            "duplicate 20");
+  std::vector<Eigen::Vector2d> ground;
+  for (const auto& b : m.base_stations)
+    if (b.type == channel::StationType::ground) ground.push_back(b.position_m.head<2>());
+  ASSERT_EQ(r.towers.size(), ground.size());
+  for (std::size_t i = 0; i < ground.size(); ++i)
+    EXPECT_LT((r.towers[i].position_m - ground[i]).norm(), 0.1) << r.towers[i].id;
 }
 
 }  // namespace
