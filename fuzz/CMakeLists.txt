@@ -20,3 +20,12 @@ target_link_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
 target_link_libraries(fuzz_mission_reader PRIVATE uavplan::channel uavplan::geometry
                       nlohmann_json::nlohmann_json uavplan::geographiclib uavplan::libcsv
                       uavplan::warnings)
+
+# The OpenCelliD station-file reader (mission/station_file.cpp), built the same way.
+add_executable(fuzz_station_file fuzz_station_file.cpp ${uavplan_mission_sources})
+target_include_directories(fuzz_station_file PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(fuzz_station_file PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+target_link_options(fuzz_station_file PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+target_link_libraries(fuzz_station_file PRIVATE uavplan::channel uavplan::geometry
+                      nlohmann_json::nlohmann_json uavplan::geographiclib uavplan::libcsv
+                      uavplan::warnings)

@@ -315,10 +315,12 @@ std::string join_file_line(const std::string& file, std::size_t line) {
 }  // namespace
 
 StationFileError::StationFileError(const std::string& file, std::size_t line, std::string column,
-                                   std::string message)
-    : InputError(join_file_line(file, line), std::move(column), std::move(message)),
+                                   const std::string& message)
+    : InputError(join_file_line(file, line), "",
+                 column.empty() ? message : column + ": " + message),
       path_(file),
-      line_(line) {}
+      line_(line),
+      column_(std::move(column)) {}
 
 StationFileResult read_opencellid(std::istream& in, const std::string& display_name,
                                   const GeoFrame& frame, const StationFileFilter& filter) {

@@ -73,19 +73,20 @@ struct StationFileResult {
 
 /// A malformed station file: what() is `FILE:LINE: COLUMN: expected …, got "…"` (or
 /// `FILE:LINE: expected …` when no single column is at fault, `FILE: …` for the whole file).
-/// It is a mission::InputError (file() = "FILE:LINE", pointer() = the column name), so the CLI
-/// reports it like every other bad input (exit 2).
+/// It is a mission::InputError, so the CLI reports it like every other bad input (exit 2):
+/// file() = "FILE:LINE", pointer() = "" (a CSV has no JSON pointer), message() = "COLUMN: …".
 class StationFileError : public InputError {
  public:
   StationFileError(const std::string& file, std::size_t line, std::string column,
-                   std::string message);
-  const std::string& path() const { return path_; }  ///< the file as named in the message
-  std::size_t line() const { return line_; }         ///< 1-based; 0 when no line applies
-  const std::string& column() const { return pointer(); }
+                   const std::string& message);
+  const std::string& path() const { return path_; }      ///< the file as named in the message
+  std::size_t line() const { return line_; }             ///< 1-based; 0 when no line applies
+  const std::string& column() const { return column_; }  ///< "" when no single column
 
  private:
   std::string path_;
   std::size_t line_;
+  std::string column_;
 };
 
 /// Reads an OpenCelliD file. `display_name` names it in messages (default: file as given).

@@ -317,13 +317,14 @@ TEST(StationFile, ReadsFromAFileAndNamesAMissingOne) {
     EXPECT_STREQ(e.what(), "missing.csv: cannot open the file");
     EXPECT_EQ(e.line(), 0u);
   }
-  // The error is an InputError (the CLI's exit 2), with file:line and the column as pointer.
+  // The error is an InputError (the CLI's exit 2) with file() = file:line.
   try {
     read(row_with(7, "x"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "towers.csv:1");
-    EXPECT_EQ(e.pointer(), "lat");
+    EXPECT_EQ(e.pointer(), "");  // no JSON pointer in a CSV
+    EXPECT_EQ(e.message(), "lat: expected a number in [-90, 90], got \"x\"");
     const auto& s = dynamic_cast<const StationFileError&>(e);
     EXPECT_EQ(s.path(), "towers.csv");
     EXPECT_EQ(s.line(), 1u);
