@@ -7,10 +7,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 #include "mission/geo.hpp"
@@ -293,6 +293,20 @@ TEST(Export, OutputIsDeterministicAndWrittenAtomically) {
   EXPECT_THROW(write_qgc(a, dir.path() / "no-such-folder"), std::system_error);
 }
 
+/// The number of decimals of the number at text[i] (i moves past it); -1 when there is none.
+int decimals_at(const std::string& text, std::size_t& i) {
+  const auto digit = [&](std::size_t k) {
+    return k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]));
+  };
+  const std::size_t start = i;
+  if (i < text.size() && text[i] == '-') ++i;
+  while (digit(i)) ++i;
+  if (i == start || i >= text.size() || text[i] != '.') return -1;
+  const std::size_t dot = i++;
+  while (digit(i)) ++i;
+  return static_cast<int>(i - dot - 1);
+}
+
 /// Signed area of a [lon, lat] ring (shoelace): > 0 for counter-clockwise.
 double signed_area(const json& ring) {
   double a = 0.0;
@@ -347,13 +361,19 @@ TEST(Export, GeoJsonFollowsRfc7946) {
   EXPECT_EQ(kinds["no_fly_zone"], 2);
   EXPECT_EQ(kinds["base_station"], 2);
   EXPECT_EQ(kinds["power_station"], 5);
-  // Every longitude and latitude is written with at least 8 decimals (here 10).
-  const std::regex lon_lat(R"(\[(-?\d+\.(\d+)), (-?\d+\.(\d+))[,\]])");
+  // Every longitude and latitude is written with at least 8 decimals (here 10): each
+  // "[number, number" that continues with "," or "]" is a position.
   int pairs = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), lon_lat);
-       it != std::sregex_iterator(); ++it, ++pairs) {
-    EXPECT_GE((*it)[2].length(), 8);
-    EXPECT_GE((*it)[4].length(), 8);
+  for (std::size_t pos = text.find('['); pos != std::string::npos; pos = text.find('[', pos + 1)) {
+    std::size_t i = pos + 1;
+    const int lon_decimals = decimals_at(text, i);
+    if (lon_decimals < 0 || text.compare(i, 2, ", ") != 0) continue;
+    i += 2;
+    const int lat_decimals = decimals_at(text, i);
+    if (lat_decimals < 0 || i >= text.size() || (text[i] != ',' && text[i] != ']')) continue;
+    ++pairs;
+    EXPECT_GE(lon_decimals, 8) << text.substr(pos, 40);
+    EXPECT_GE(lat_decimals, 8) << text.substr(pos, 40);
   }
   EXPECT_GT(pairs, 100);
 }
