@@ -1,6 +1,9 @@
 // bench_coarse_paper — the paper method (Algorithm 1, 100 000 episodes) on the coarse view of
 // the default mission: wall time and Q-updates/s (median of --runs), convergence episode, the
-// greedy route's minimum battery, the Fig. 2 policy; writes the Fig. 3 deltas as CSV.
+// greedy route's minimum battery, the Fig. 2 policy; writes the Fig. 3 deltas as CSV. Each run
+// also times the minimal flat-array kernel of the same rules (paper_kernel.hpp) and reports the
+// learner's updates/s as a share of the kernel's, from the same runs; exit 1 if the kernel does
+// not learn a route of the same quality (a check that the reference implements the same rules).
 // With --readings: every reading of what the paper leaves open (t schedule × off-grid rule ×
 // tie-breaking), one run each.
 //
@@ -12,6 +15,7 @@
 #include <string>
 
 #include "bench/coarse/bench_util.hpp"
+#include "bench/coarse/paper_kernel.hpp"
 #include "coarse/exact.hpp"
 #include "coarse/q_learning.hpp"
 
@@ -80,20 +84,67 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  std::vector<double> wall;
+  // Learner and kernel alternate, so both see the same machine load; the ratio is taken from
+  // the medians of the same run.
+  std::vector<double> wall, kernel_wall;
   PaperResult last;
+  bench::KernelResult kernel;
   for (int k = 0; k < runs; ++k) {
-    const double t0 = bench::now_s();
+    double t0 = bench::now_s();
+    kernel = bench::paper_kernel(map, PaperParams{}.learning.episodes, 1);
+    kernel_wall.push_back(bench::now_s() - t0);
+    t0 = bench::now_s();
     last = plan_paper(map);
     wall.push_back(bench::now_s() - t0);
   }
   report("default (gridworld/stay_current/lowest)", last, bench::median(wall));
+  const double learner_mups =
+      static_cast<double>(last.learning.updates) / bench::median(wall) / 1e6;
+  const double kernel_mups = static_cast<double>(kernel.updates) / bench::median(kernel_wall) / 1e6;
   std::printf(
       "median of %d runs: %.3f s, %lld updates, %.2f M updates/s (bounded by the dependent "
       "load of Q[s1] + rng per move; the table is %zu KiB and stays in L1/L2)\n",
-      runs, bench::median(wall), static_cast<long long>(last.learning.updates),
-      static_cast<double>(last.learning.updates) / bench::median(wall) / 1e6,
+      runs, bench::median(wall), static_cast<long long>(last.learning.updates), learner_mups,
       last.learning.q.size() * sizeof(double) / 1024);
+  std::printf(
+      "minimal kernel (bench/coarse/paper_kernel.hpp), same runs: %.3f s, %lld updates, "
+      "%.2f M updates/s\n",
+      bench::median(kernel_wall), static_cast<long long>(kernel.updates), kernel_mups);
+  std::printf("learner / kernel: %.0f %% of the kernel's updates/s\n",
+              100.0 * learner_mups / kernel_mups);
+  // The kernel draws other random numbers, so its Q differs; what it learns must not. The cells
+  // between two power stations vary with the seed for the learner too (equally long staircases),
+  // so "the same route" is: feasible, as many moves, the same recharge stops, the same minimum
+  // battery; and its policy letters agree with the learner's about as often as the learner's
+  // agree with another seed's.
+  const auto stops = [](const Route& r) {
+    std::vector<Cell> out;
+    for (const auto& st : r.steps)
+      if (st.recharge) out.push_back(st.cell);
+    return out;
+  };
+  const Route kernel_route = simulate_route(map, bench::kernel_route(map, kernel));
+  const bool same_route = kernel_route.feasible == last.route.feasible &&
+                          kernel_route.moves() == last.route.moves() &&
+                          stops(kernel_route) == stops(last.route) &&
+                          kernel_route.min_battery == last.route.min_battery;
+  PaperParams other_seed;
+  other_seed.learning.seed = PaperParams{}.learning.seed + 1;
+  const PaperResult other = plan_paper(map, other_seed);
+  const auto agree = [&](const std::vector<std::string>& x, const std::vector<std::string>& y) {
+    int n = 0;
+    for (std::size_t r = 0; r < x.size(); ++r)
+      for (std::size_t c = 0; c < x[r].size(); ++c) n += x[r][c] == y[r][c];
+    return n;
+  };
+  std::printf(
+      "kernel's greedy route: %s, %d moves, %zu recharge stops, min battery %.2f — %s the "
+      "learner's; policy letters agree with the learner's in %d of %d cells (learner with seed "
+      "%llu: %d)\n",
+      kernel_route.feasible ? "feasible" : "infeasible", kernel_route.moves(),
+      stops(kernel_route).size(), kernel_route.min_battery, same_route ? "as" : "NOT AS",
+      agree(bench::kernel_policy(map, kernel), last.policy), map.num_cells(),
+      static_cast<unsigned long long>(other_seed.learning.seed), agree(other.policy, last.policy));
   std::printf("greedy route: %s\n", last.route.feasible ? "feasible" : last.route.reason.c_str());
   std::printf("route:");
   for (const auto& s : last.route.steps)
@@ -107,5 +158,5 @@ int main(int argc, char** argv) {
       out << i << ',' << last.learning.deltas[i] << '\n';
     std::printf("deltas written to %s\n", deltas_path.c_str());
   }
-  return 0;
+  return same_route ? 0 : 1;
 }
