@@ -6,7 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <ostream>
+#include <string>
+#include <vector>
 
 #include "coarse/exact.hpp"
 #include "coarse/sweep.hpp"
@@ -127,6 +132,81 @@ TEST(QLearning, SameSeedSameResult) {
   const PaperResult c = plan_paper(map, p);
   EXPECT_NE(a.learning.deltas, c.learning.deltas);
 }
+
+/// FNV-1a over the bit patterns of the values (byte order independent): pins a whole table.
+std::uint64_t bits_hash(const std::vector<double>& v) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (double d : v) {
+    std::uint64_t b;
+    std::memcpy(&b, &d, sizeof b);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (b >> (8 * i)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  }
+  return h;
+}
+
+struct GoldenCase {
+  const char* name;
+  TieBreak tie;
+  OffGridRule off_grid;
+  EpsilonSchedule schedule;
+  std::int64_t episodes, cap;
+  std::uint64_t seed;
+  // What the learner produced for this seed (recorded from the implementation of Algorithm 1
+  // before its inner loop was tabulated; any change to the order of random draws, the α/ε
+  // arithmetic or the update changes them).
+  std::int64_t updates, capped, convergence;
+  std::uint64_t q_hash, deltas_hash;
+  double q_start_down, delta0;
+  friend void PrintTo(const GoldenCase& g, std::ostream* os) { *os << g.name; }
+};
+
+class PaperLearnerGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(PaperLearnerGolden, BitIdenticalForTheSeed) {
+  const GoldenCase& g = GetParam();
+  const MacroMap map = testing::fixture("fig2.txt");
+  PaperParams p;
+  p.off_grid = g.off_grid;
+  p.learning.tie_break = g.tie;
+  p.learning.epsilon_schedule = g.schedule;
+  p.learning.episodes = g.episodes;
+  p.learning.max_steps_per_episode = g.cap;
+  p.learning.seed = g.seed;
+  p.learning.convergence = {1.0, 20};
+  const PaperResult r = plan_paper(map, p);
+  const QLearningResult& l = r.learning;
+  EXPECT_EQ(l.updates, g.updates);
+  EXPECT_EQ(l.capped_episodes, g.capped);
+  EXPECT_EQ(l.convergence_episode.value_or(-1), g.convergence);
+  ASSERT_EQ(l.deltas.size(), static_cast<std::size_t>(g.episodes));
+  EXPECT_EQ(l.q_at(map.index(map.start()), static_cast<int>(Move::D)), g.q_start_down);
+  EXPECT_EQ(l.deltas[0], g.delta0);
+  EXPECT_EQ(bits_hash(l.q), g.q_hash);
+  EXPECT_EQ(bits_hash(l.deltas), g.deltas_hash);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fig2, PaperLearnerGolden,
+    ::testing::Values(GoldenCase{"defaults", TieBreak::lowest_index,
+                                 OffGridRule::stay_current_reward, EpsilonSchedule::gridworld, 5000,
+                                 10000, 1, 741144, 0, 2948, 0xfb4a5a033cc4aeabull,
+                                 0x2d3bc693ab69f7b5ull, 63.991892781541125, 90.452261306532662},
+                      GoldenCase{"random_ties", TieBreak::random, OffGridRule::stay_current_reward,
+                                 EpsilonSchedule::gridworld, 5000, 10000, 7, 729888, 0, 2786,
+                                 0x953b3e0cae451285ull, 0x2a894dae7954edb5ull, 63.83251058837844,
+                                 90.452261306532662},
+                      GoldenCase{"forbidden", TieBreak::lowest_index, OffGridRule::forbidden,
+                                 EpsilonSchedule::gridworld, 5000, 10000, 3, 761864, 0, 3099,
+                                 0xbae76a971426a108ull, 0x5c0ffad456adc685ull, 63.501669120862637,
+                                 90.452261306532662},
+                      GoldenCase{"per_episode_capped", TieBreak::lowest_index,
+                                 OffGridRule::stay_current_reward, EpsilonSchedule::per_episode,
+                                 200, 500, 1, 100000, 200, 0, 0x4f05b45e55a0a62eull,
+                                 0xde481bc93de0fe8aull, 4.2103066191803968, 0.096737664827106204}),
+    [](const ::testing::TestParamInfo<GoldenCase>& i) { return std::string(i.param.name); });
 
 /// One state; every action ends the episode with reward 0; action 0 starts far ahead, so every
 /// other action taken is an exploratory one. step() counts them.
