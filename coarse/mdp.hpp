@@ -43,6 +43,10 @@ class Model {
   virtual double initial_q(int s, int a) const = 0;
   /// Takes action a in state s. Precondition: allowed(s, a) and !terminal(s).
   virtual StepResult step(int s, int a, std::mt19937_64& rng) const = 0;
+  /// True when step() depends on (s, a) only — it ignores the rng and has no side effects — and
+  /// terminal() / allowed() never change: the learner may then ask each state once and keep the
+  /// answers in flat arrays (what its inner loop costs otherwise is mostly these virtual calls).
+  virtual bool deterministic() const { return false; }
 };
 
 /// Rewards of Algorithm 1 (paper §IV; SPEC mission `coarse.rewards`). Received on ENTERING a cell.
@@ -88,6 +92,7 @@ class PaperMdp final : public Model {
   bool allowed(int s, int a) const override;
   double initial_q(int s, int a) const override;
   StepResult step(int s, int a, std::mt19937_64& rng) const override;
+  bool deterministic() const override { return true; }
   /// Reward for entering cell c.
   double reward(Cell c) const;
   const MacroMap& map() const { return *map_; }
@@ -154,6 +159,7 @@ class EnergyMdp final : public Model {
   bool allowed(int s, int a) const override;
   double initial_q(int s, int a) const override;
   StepResult step(int s, int a, std::mt19937_64& rng) const override;
+  bool deterministic() const override { return true; }
 
   int state(Cell c, int battery) const { return map_->index(c) * (levels_ + 1) + battery; }
   Cell cell_of(int s) const { return map_->cell(s / (levels_ + 1)); }

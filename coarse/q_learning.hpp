@@ -90,6 +90,11 @@ struct QLearningResult {
 /// cap): a = random_action(a, ε) (keep a with probability 1 − ε, else uniform over the allowed
 /// actions), (s1, r) = step(s, a), a2 = argmax Q[s1] (taken BEFORE the update, as in the
 /// pseudocode), Q[s][a] += α·(r + γ·max Q[s1] − Q[s][a]), s = s1, a = a2.
+/// Random numbers: std::mt19937_64 seeded with `seed`, read through std::uniform_real_distribution
+/// (ε tests) and std::uniform_int_distribution (random actions and ties). A deterministic model
+/// (Model::deterministic) is asked once per visited state and the same stream comes from a
+/// batched copy of the engine (coarse/detail/mt64.hpp): the results are identical, bit for bit,
+/// to those through the virtual interface; only the speed differs (docs/coarse.md).
 /// Throws std::invalid_argument for episodes < 0, γ ∉ [0, 1], α0 ∉ (0, 1], ε0 ∉ [0, 1],
 /// negative caps/windows, or a model with no states/actions.
 QLearningResult q_learning(const Model& model, const QLearningParams& params);

@@ -208,6 +208,76 @@ INSTANTIATE_TEST_SUITE_P(
                                  0xde481bc93de0fe8aull, 4.2103066191803968, 0.096737664827106204}),
     [](const ::testing::TestParamInfo<GoldenCase>& i) { return std::string(i.param.name); });
 
+/// A model seen only through the virtual interface: forwards to another model but does not
+/// declare itself deterministic, so the learner takes its general path (every call through the
+/// Model interface, the standard library's engine and distributions) instead of the tabulated
+/// one with the batched engine.
+class Opaque final : public Model {
+ public:
+  explicit Opaque(const Model& m) : m_(&m) {}
+  int num_states() const override { return m_->num_states(); }
+  int num_actions() const override { return m_->num_actions(); }
+  int start_state() const override { return m_->start_state(); }
+  bool terminal(int s) const override { return m_->terminal(s); }
+  bool allowed(int s, int a) const override { return m_->allowed(s, a); }
+  double initial_q(int s, int a) const override { return m_->initial_q(s, a); }
+  StepResult step(int s, int a, std::mt19937_64& rng) const override { return m_->step(s, a, rng); }
+
+ private:
+  const Model* m_;
+};
+
+void expect_same_learning(const QLearningResult& a, const QLearningResult& b) {
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.deltas, b.deltas);
+  EXPECT_EQ(a.updates, b.updates);
+  EXPECT_EQ(a.capped_episodes, b.capped_episodes);
+  EXPECT_EQ(a.episodes_run, b.episodes_run);
+  EXPECT_EQ(a.convergence_episode, b.convergence_episode);
+}
+
+TEST(QLearning, TabulatedPathEqualsTheGeneralOne) {
+  // Every reading of the paper model (off-grid rules incl. masked actions, tie-breaking,
+  // schedules, α rules, caps, a warm start), and the energy model with both initialisations.
+  const MacroMap map = testing::fixture("fig2.txt");
+  for (OffGridRule og :
+       {OffGridRule::stay_current_reward, OffGridRule::stay_regular_reward, OffGridRule::forbidden})
+    for (TieBreak tie : {TieBreak::lowest_index, TieBreak::random})
+      for (EpsilonSchedule sched :
+           {EpsilonSchedule::gridworld, EpsilonSchedule::per_episode, EpsilonSchedule::constant})
+        for (AlphaRule alpha : {AlphaRule::paper, AlphaRule::constant}) {
+          const PaperMdp mdp(map, {}, og);
+          ASSERT_TRUE(mdp.deterministic());
+          QLearningParams p = paper_learning_defaults();
+          p.episodes = 400;
+          p.max_steps_per_episode = 300;
+          p.tie_break = tie;
+          p.epsilon_schedule = sched;
+          p.epsilon = sched == EpsilonSchedule::constant ? 0.2 : 0.9;
+          p.alpha_rule = alpha;
+          p.seed = 5;
+          SCOPED_TRACE(std::string(to_string(og)) + " " + to_string(tie) + " " + to_string(sched) +
+                       (alpha == AlphaRule::paper ? " paper" : " constant"));
+          const QLearningResult fast = q_learning(mdp, p);
+          expect_same_learning(fast, q_learning(Opaque(mdp), p));
+          p.initial_q = fast.q;  // warm start from the table just learned
+          p.seed = 6;
+          expect_same_learning(q_learning(mdp, p), q_learning(Opaque(mdp), p));
+        }
+  for (EnergyInit init : {EnergyInit::heuristic, EnergyInit::zero}) {
+    EnergyModelParams mp;
+    mp.init = init;
+    const EnergyMdp mdp(map, mp);
+    ASSERT_TRUE(mdp.deterministic());
+    QLearningParams p = EnergyParams{}.learning;
+    p.max_steps_per_episode = 4LL * mdp.num_states();
+    SCOPED_TRACE(to_string(init));
+    const QLearningResult fast = q_learning(mdp, p);
+    EXPECT_GT(fast.updates, 0);
+    expect_same_learning(fast, q_learning(Opaque(mdp), p));
+  }
+}
+
 /// One state; every action ends the episode with reward 0; action 0 starts far ahead, so every
 /// other action taken is an exploratory one. step() counts them.
 class Bandit final : public Model {
