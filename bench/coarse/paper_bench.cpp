@@ -2,8 +2,9 @@
 // the default mission: wall time and Q-updates/s (median of --runs), convergence episode, the
 // greedy route's minimum battery, the Fig. 2 policy; writes the Fig. 3 deltas as CSV. Each run
 // also times the minimal flat-array kernel of the same rules (paper_kernel.hpp) and reports the
-// learner's updates/s as a share of the kernel's, from the same runs; exit 1 if the kernel does
-// not learn a route of the same quality (a check that the reference implements the same rules).
+// learner's updates/s as a share of the kernel's, from the same runs, and checks that the
+// reference implements the same rules: with its xorshift generator it must learn a route of the
+// same quality, with the learner's generator exactly the learner's Q table (else exit 1).
 // With --readings: every reading of what the paper leaves open (t schedule × off-grid rule ×
 // tie-breaking), one run each.
 //
@@ -31,6 +32,21 @@ void report(const char* label, const PaperResult& r, double wall_s) {
       static_cast<long long>(r.learning.capped_episodes), r.route.reached_destination,
       r.route.feasible, r.route.moves(), r.route.min_battery, r.route.no_fly_crossed, r.route.loop);
 }
+/// Wall and CPU times of repeated runs of one kernel.
+struct Timing {
+  std::vector<double> wall, cpu;
+  std::int64_t updates{0};
+  template <class F>
+  void time(F&& f) {
+    const double w0 = bench::now_s(), c0 = bench::cpu_s();
+    updates = f();
+    cpu.push_back(bench::cpu_s() - c0);
+    wall.push_back(bench::now_s() - w0);
+  }
+  double mups_wall() const { return static_cast<double>(updates) / bench::median(wall) / 1e6; }
+  double mups_cpu() const { return static_cast<double>(updates) / bench::median(cpu) / 1e6; }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -84,34 +100,34 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  // Learner and kernel alternate, so both see the same machine load; the ratio is taken from
-  // the medians of the same run.
-  std::vector<double> wall, kernel_wall;
+  // Learner and kernels alternate, so all see the same machine load; the ratio is taken from
+  // the medians of the same run, in wall time and in CPU time (on a loaded machine the CPU time
+  // leaves out the time the process waited for a core).
+  Timing learner, minimal, minimal_mt;
   PaperResult last;
-  bench::KernelResult kernel;
+  bench::KernelResult kernel, kernel_mt;
+  const std::int64_t episodes = PaperParams{}.learning.episodes;
   for (int k = 0; k < runs; ++k) {
-    double t0 = bench::now_s();
-    kernel = bench::paper_kernel(map, PaperParams{}.learning.episodes, 1);
-    kernel_wall.push_back(bench::now_s() - t0);
-    t0 = bench::now_s();
-    last = plan_paper(map);
-    wall.push_back(bench::now_s() - t0);
+    minimal.time([&] { return (kernel = bench::paper_kernel(map, episodes, 1)).updates; });
+    minimal_mt.time([&] {
+      return (kernel_mt = bench::paper_kernel<bench::LearnerRng>(map, episodes, 1)).updates;
+    });
+    learner.time([&] { return (last = plan_paper(map)).learning.updates; });
   }
-  report("default (gridworld/stay_current/lowest)", last, bench::median(wall));
-  const double learner_mups =
-      static_cast<double>(last.learning.updates) / bench::median(wall) / 1e6;
-  const double kernel_mups = static_cast<double>(kernel.updates) / bench::median(kernel_wall) / 1e6;
-  std::printf(
-      "median of %d runs: %.3f s, %lld updates, %.2f M updates/s (bounded by the dependent "
-      "load of Q[s1] + rng per move; the table is %zu KiB and stays in L1/L2)\n",
-      runs, bench::median(wall), static_cast<long long>(last.learning.updates), learner_mups,
-      last.learning.q.size() * sizeof(double) / 1024);
-  std::printf(
-      "minimal kernel (bench/coarse/paper_kernel.hpp), same runs: %.3f s, %lld updates, "
-      "%.2f M updates/s\n",
-      bench::median(kernel_wall), static_cast<long long>(kernel.updates), kernel_mups);
-  std::printf("learner / kernel: %.0f %% of the kernel's updates/s\n",
-              100.0 * learner_mups / kernel_mups);
+  report("default (gridworld/stay_current/lowest)", last, bench::median(learner.wall));
+  std::printf("median of %d runs, wall | CPU time (the Q table is %zu KiB: L1/L2):\n", runs,
+              last.learning.q.size() * sizeof(double) / 1024);
+  const auto line = [](const char* what, const Timing& t) {
+    std::printf("  %-56s %6.3f | %6.3f s  %6.2f | %6.2f M updates/s  (%lld updates)\n", what,
+                bench::median(t.wall), bench::median(t.cpu), t.mups_wall(), t.mups_cpu(),
+                static_cast<long long>(t.updates));
+  };
+  line("learner (plan_paper, Algorithm 1)", learner);
+  line("minimal kernel (bench/coarse/paper_kernel.hpp)", minimal);
+  line("minimal kernel, learner's generator (mt19937_64 stream)", minimal_mt);
+  std::printf("learner / minimal kernel: %.0f %% of its updates/s (wall), %.0f %% (CPU time)\n",
+              100.0 * learner.mups_wall() / minimal.mups_wall(),
+              100.0 * learner.mups_cpu() / minimal.mups_cpu());
   // The kernel draws other random numbers, so its Q differs; what it learns must not. The cells
   // between two power stations vary with the seed for the learner too (equally long staircases),
   // so "the same route" is: feasible, as many moves, the same recharge stops, the same minimum
@@ -145,6 +161,12 @@ int main(int argc, char** argv) {
       stops(kernel_route).size(), kernel_route.min_battery, same_route ? "as" : "NOT AS",
       agree(bench::kernel_policy(map, kernel), last.policy), map.num_cells(),
       static_cast<unsigned long long>(other_seed.learning.seed), agree(other.policy, last.policy));
+  // With the learner's generator the kernel draws the learner's numbers in the learner's order
+  // (with libstdc++, whose distributions it reproduces): then it is the same computation and must
+  // give the same table, bit for bit.
+  const bool same_q = kernel_mt.q == last.learning.q && kernel_mt.updates == last.learning.updates;
+  std::printf("kernel with the learner's generator: Q table and updates %s the learner's\n",
+              same_q ? "bit-identical to" : "DIFFERENT FROM");
   std::printf("greedy route: %s\n", last.route.feasible ? "feasible" : last.route.reason.c_str());
   std::printf("route:");
   for (const auto& s : last.route.steps)
@@ -158,5 +180,5 @@ int main(int argc, char** argv) {
       out << i << ',' << last.learning.deltas[i] << '\n';
     std::printf("deltas written to %s\n", deltas_path.c_str());
   }
-  return same_route ? 0 : 1;
+  return same_route && same_q ? 0 : 1;
 }

@@ -17,12 +17,14 @@
 #include <string>
 #include <vector>
 
+#include "coarse/detail/mt64.hpp"
 #include "coarse/macro_map.hpp"
 
 namespace uavplan::coarse::bench {
 
 /// Marsaglia's xorshift64 (13, 7, 17): three shifts and xors per number.
 struct XorShift64 {
+  explicit XorShift64(std::uint64_t seed) : x(seed == 0 ? 0x9E3779B97F4A7C15ull : seed) {}
   std::uint64_t x;
   std::uint64_t next() {
     x ^= x << 13;
@@ -30,8 +32,22 @@ struct XorShift64 {
     x ^= x << 17;
     return x;
   }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  ///< [0, 1)
-  int action4() { return static_cast<int>(next() >> 62); }                 ///< 0 … 3
+  bool below(double eps) { return static_cast<double>(next() >> 11) * 0x1.0p-53 < eps; }
+  int action4() { return static_cast<int>(next() >> 62); }  ///< 0 … 3
+};
+
+/// The learner's generator instead (std::mt19937_64's stream, batched, coarse/detail/mt64.hpp,
+/// with the learner's integer ε test): how much of the gap the random numbers are.
+struct LearnerRng {
+  explicit LearnerRng(std::uint64_t seed) : mt(seed) {}
+  detail::Mt64 mt;
+  double eps{-1.0};
+  std::uint64_t last{0};
+  bool below(double e) {
+    if (e != eps) last = detail::last_word_below(eps = e);
+    return mt() <= last;
+  }
+  int action4() { return detail::below(mt, 4); }
 };
 
 struct KernelResult {
@@ -40,7 +56,8 @@ struct KernelResult {
 };
 
 /// Algorithm 1 on `map` (paper method defaults), `episodes` episodes.
-inline KernelResult paper_kernel(const MacroMap& map, std::int64_t episodes, std::uint64_t seed) {
+template <class Rng = XorShift64>
+KernelResult paper_kernel(const MacroMap& map, std::int64_t episodes, std::uint64_t seed) {
   constexpr int A = kNumMoves;
   constexpr double kGamma = 0.9, kAlpha = 0.1, kEpsilon = 0.9;
   constexpr std::int64_t kCap = 10000;
@@ -90,7 +107,7 @@ inline KernelResult paper_kernel(const MacroMap& map, std::int64_t episodes, std
     }
     return arg;
   };
-  XorShift64 rng{seed == 0 ? 0x9E3779B97F4A7C15ull : seed};
+  Rng rng(seed);
   std::int64_t updates = 0;
   for (std::int64_t episode = 0; episode < episodes; ++episode) {
     const double eps = kEpsilon / (1.0 + 0.01 * static_cast<double>(episode / 100 + 1));
@@ -98,7 +115,7 @@ inline KernelResult paper_kernel(const MacroMap& map, std::int64_t episodes, std
     double unused;
     int a = argmax(s, unused);
     for (std::int64_t step = 0; s != goal && step < kCap; ++step) {
-      if (rng.unit() < eps) a = rng.action4();
+      if (rng.below(eps)) a = rng.action4();
       const std::size_t sa = static_cast<std::size_t>(s) * A + a;
       const int s1 = next[sa];
       const double alpha = kAlpha / (0.995 + 0.005 * static_cast<double>(n[sa]++));
