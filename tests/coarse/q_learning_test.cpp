@@ -6,7 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <ostream>
+#include <string>
+#include <vector>
 
 #include "coarse/exact.hpp"
 #include "coarse/sweep.hpp"
@@ -126,6 +131,151 @@ TEST(QLearning, SameSeedSameResult) {
   p.learning.seed = 12;
   const PaperResult c = plan_paper(map, p);
   EXPECT_NE(a.learning.deltas, c.learning.deltas);
+}
+
+/// FNV-1a over the bit patterns of the values (byte order independent): pins a whole table.
+std::uint64_t bits_hash(const std::vector<double>& v) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (double d : v) {
+    std::uint64_t b;
+    std::memcpy(&b, &d, sizeof b);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (b >> (8 * i)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  }
+  return h;
+}
+
+struct GoldenCase {
+  const char* name;
+  TieBreak tie;
+  OffGridRule off_grid;
+  EpsilonSchedule schedule;
+  std::int64_t episodes, cap;
+  std::uint64_t seed;
+  // What the learner produced for this seed (recorded from the implementation of Algorithm 1
+  // before its inner loop was tabulated; any change to the order of random draws, the α/ε
+  // arithmetic or the update changes them).
+  std::int64_t updates, capped, convergence;
+  std::uint64_t q_hash, deltas_hash;
+  double q_start_down, delta0;
+  friend void PrintTo(const GoldenCase& g, std::ostream* os) { *os << g.name; }
+};
+
+class PaperLearnerGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(PaperLearnerGolden, BitIdenticalForTheSeed) {
+  const GoldenCase& g = GetParam();
+  const MacroMap map = testing::fixture("fig2.txt");
+  PaperParams p;
+  p.off_grid = g.off_grid;
+  p.learning.tie_break = g.tie;
+  p.learning.epsilon_schedule = g.schedule;
+  p.learning.episodes = g.episodes;
+  p.learning.max_steps_per_episode = g.cap;
+  p.learning.seed = g.seed;
+  p.learning.convergence = {1.0, 20};
+  const PaperResult r = plan_paper(map, p);
+  const QLearningResult& l = r.learning;
+  EXPECT_EQ(l.updates, g.updates);
+  EXPECT_EQ(l.capped_episodes, g.capped);
+  EXPECT_EQ(l.convergence_episode.value_or(-1), g.convergence);
+  ASSERT_EQ(l.deltas.size(), static_cast<std::size_t>(g.episodes));
+  EXPECT_EQ(l.q_at(map.index(map.start()), static_cast<int>(Move::D)), g.q_start_down);
+  EXPECT_EQ(l.deltas[0], g.delta0);
+  EXPECT_EQ(bits_hash(l.q), g.q_hash);
+  EXPECT_EQ(bits_hash(l.deltas), g.deltas_hash);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fig2, PaperLearnerGolden,
+    ::testing::Values(GoldenCase{"defaults", TieBreak::lowest_index,
+                                 OffGridRule::stay_current_reward, EpsilonSchedule::gridworld, 5000,
+                                 10000, 1, 741144, 0, 2948, 0xfb4a5a033cc4aeabull,
+                                 0x2d3bc693ab69f7b5ull, 63.991892781541125, 90.452261306532662},
+                      GoldenCase{"random_ties", TieBreak::random, OffGridRule::stay_current_reward,
+                                 EpsilonSchedule::gridworld, 5000, 10000, 7, 729888, 0, 2786,
+                                 0x953b3e0cae451285ull, 0x2a894dae7954edb5ull, 63.83251058837844,
+                                 90.452261306532662},
+                      GoldenCase{"forbidden", TieBreak::lowest_index, OffGridRule::forbidden,
+                                 EpsilonSchedule::gridworld, 5000, 10000, 3, 761864, 0, 3099,
+                                 0xbae76a971426a108ull, 0x5c0ffad456adc685ull, 63.501669120862637,
+                                 90.452261306532662},
+                      GoldenCase{"per_episode_capped", TieBreak::lowest_index,
+                                 OffGridRule::stay_current_reward, EpsilonSchedule::per_episode,
+                                 200, 500, 1, 100000, 200, 0, 0x4f05b45e55a0a62eull,
+                                 0xde481bc93de0fe8aull, 4.2103066191803968, 0.096737664827106204}),
+    [](const ::testing::TestParamInfo<GoldenCase>& i) { return std::string(i.param.name); });
+
+/// A model seen only through the virtual interface: forwards to another model but does not
+/// declare itself deterministic, so the learner takes its general path (every call through the
+/// Model interface, the standard library's engine and distributions) instead of the tabulated
+/// one with the batched engine.
+class Opaque final : public Model {
+ public:
+  explicit Opaque(const Model& m) : m_(&m) {}
+  int num_states() const override { return m_->num_states(); }
+  int num_actions() const override { return m_->num_actions(); }
+  int start_state() const override { return m_->start_state(); }
+  bool terminal(int s) const override { return m_->terminal(s); }
+  bool allowed(int s, int a) const override { return m_->allowed(s, a); }
+  double initial_q(int s, int a) const override { return m_->initial_q(s, a); }
+  StepResult step(int s, int a, std::mt19937_64& rng) const override { return m_->step(s, a, rng); }
+
+ private:
+  const Model* m_;
+};
+
+void expect_same_learning(const QLearningResult& a, const QLearningResult& b) {
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.deltas, b.deltas);
+  EXPECT_EQ(a.updates, b.updates);
+  EXPECT_EQ(a.capped_episodes, b.capped_episodes);
+  EXPECT_EQ(a.episodes_run, b.episodes_run);
+  EXPECT_EQ(a.convergence_episode, b.convergence_episode);
+}
+
+TEST(QLearning, TabulatedPathEqualsTheGeneralOne) {
+  // Every reading of the paper model (off-grid rules incl. masked actions, tie-breaking,
+  // schedules, α rules, caps, a warm start), and the energy model with both initialisations.
+  const MacroMap map = testing::fixture("fig2.txt");
+  for (OffGridRule og :
+       {OffGridRule::stay_current_reward, OffGridRule::stay_regular_reward, OffGridRule::forbidden})
+    for (TieBreak tie : {TieBreak::lowest_index, TieBreak::random})
+      for (EpsilonSchedule sched :
+           {EpsilonSchedule::gridworld, EpsilonSchedule::per_episode, EpsilonSchedule::constant})
+        for (AlphaRule alpha : {AlphaRule::paper, AlphaRule::constant}) {
+          const PaperMdp mdp(map, {}, og);
+          ASSERT_TRUE(mdp.deterministic());
+          QLearningParams p = paper_learning_defaults();
+          p.episodes = 400;
+          p.max_steps_per_episode = 300;
+          p.tie_break = tie;
+          p.epsilon_schedule = sched;
+          p.epsilon = sched == EpsilonSchedule::constant ? 0.2 : 0.9;
+          p.alpha_rule = alpha;
+          p.seed = 5;
+          SCOPED_TRACE(std::string(to_string(og)) + " " + to_string(tie) + " " + to_string(sched) +
+                       (alpha == AlphaRule::paper ? " paper" : " constant"));
+          const QLearningResult fast = q_learning(mdp, p);
+          expect_same_learning(fast, q_learning(Opaque(mdp), p));
+          p.initial_q = fast.q;  // warm start from the table just learned
+          p.seed = 6;
+          expect_same_learning(q_learning(mdp, p), q_learning(Opaque(mdp), p));
+        }
+  for (EnergyInit init : {EnergyInit::heuristic, EnergyInit::zero}) {
+    EnergyModelParams mp;
+    mp.init = init;
+    const EnergyMdp mdp(map, mp);
+    ASSERT_TRUE(mdp.deterministic());
+    QLearningParams p = EnergyParams{}.learning;
+    p.max_steps_per_episode = 4LL * mdp.num_states();
+    SCOPED_TRACE(to_string(init));
+    const QLearningResult fast = q_learning(mdp, p);
+    EXPECT_GT(fast.updates, 0);
+    expect_same_learning(fast, q_learning(Opaque(mdp), p));
+  }
 }
 
 /// One state; every action ends the episode with reward 0; action 0 starts far ahead, so every
