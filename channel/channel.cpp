@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -11,6 +12,46 @@ namespace {
 double db_to_linear(double db) { return std::pow(10.0, db / 10.0); }
 double linear_to_db(double linear) {
   return linear > 0.0 ? 10.0 * std::log10(linear) : -std::numeric_limits<double>::infinity();
+}
+
+void check_threshold(const RadioParams& radio) {
+  const double tau = radio.min_coverage_probability;
+  if (radio.model != RadioModel::free_space && !(tau > 0.0 && tau <= 1.0)) {
+    throw std::invalid_argument("radio: min_coverage_probability must be in (0, 1]");
+  }
+}
+
+// The p a point needs: min_coverage_probability for the 3GPP models; free space's p is exactly 0
+// or 1, so any threshold in (0, 1] gives the same verdict (½ keeps it independent of the field).
+double threshold_of(const RadioParams& radio) {
+  return radio.model == RadioModel::free_space ? 0.5 : radio.min_coverage_probability;
+}
+
+// A point z with Q(x) ≤ τ·(1 − 1e-9) for every x ≥ z (Q falls monotonically), by bisection on the
+// same q_function the queries use. The 1e-9 keeps a convex combination of such terms, computed in
+// floating point, strictly below τ.
+double q_threshold(double tau) {
+  const double target = tau * (1.0 - 1e-9);
+  double lo = -40.0, hi = 40.0;  // Q(−40) = 1 > target, Q(40) = 0 ≤ target
+  for (int k = 0; k < 200 && hi - lo > 1e-12; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (q_function(mid) <= target ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// Station i's p with the SINR requirement: PL_max = min(SNR budget, SINR budget), the SINR budget
+// counting the other stations' mean powers (total_mw − own) as interference.
+double sinr_probability(const BaseStation& station, const LinkStats& link, double own_mw,
+                        double total_mw, double noise_mw, const RadioParams& radio) {
+  double pl_max_db = max_path_loss_db(station, link.gain_db, radio);
+  if (radio.min_sinr_db) {
+    const double interference_mw = std::max(total_mw - own_mw, 0.0);
+    pl_max_db =
+        std::min(pl_max_db, station.tx_power_dbm + link.gain_db -
+                                10.0 * std::log10(noise_mw + interference_mw) - *radio.min_sinr_db);
+  }
+  return coverage_probability(link, pl_max_db);
 }
 
 }  // namespace
@@ -28,9 +69,73 @@ double reference_gain_linear(double carrier_hz) {
   return db_to_linear(-path_loss_db(1.0, carrier_hz));
 }
 
+double antenna_gain_dbi(const BaseStation& station, const Eigen::Vector3d& p_W) {
+  return station.antenna ? antenna_gain_dbi(*station.antenna, station.position_m, p_W) : 0.0;
+}
+
 double received_power_dbm(const BaseStation& station, const Eigen::Vector3d& p_W,
                           double carrier_hz) {
-  return station.tx_power_dbm - path_loss_db((p_W - station.position_m).norm(), carrier_hz);
+  const double rx_dbm =
+      station.tx_power_dbm - path_loss_db((p_W - station.position_m).norm(), carrier_hz);
+  return station.antenna ? rx_dbm + antenna_gain_dbi(station, p_W) : rx_dbm;
+}
+
+namespace {
+
+// link_stats in two steps, so that a query can drop a station after the cheap one: distances,
+// both losses (one logarithm) and σ ...
+LinkStats link_losses(const BaseStation& station, const Eigen::Vector3d& p_W,
+                      const AerialChannel& channel) {
+  const Eigen::Vector3d d = p_W - station.position_m;
+  LinkStats link;
+  link.d2d_m = std::sqrt(d.x() * d.x() + d.y() * d.y());
+  link.d3d_m = d.norm();
+  const AerialChannel::PathLosses pl = channel.path_losses_db(link.d3d_m);
+  link.pl_los_db = pl.los_db;
+  link.pl_nlos_db = pl.nlos_db;
+  link.sigma_los_db = channel.sigma_los_db();
+  link.sigma_nlos_db = channel.sigma_nlos_db();
+  return link;
+}
+
+// ... then the LoS probability and the antenna gain.
+void finish_link(LinkStats& link, const BaseStation& station, const Eigen::Vector3d& p_W,
+                 const AerialChannel& channel) {
+  link.p_los = channel.los_probability(link.d2d_m);
+  link.gain_db = antenna_gain_dbi(station, p_W);
+}
+
+// True when p < τ whatever P_LoS is: each state's loss exceeds budget_db + σ·z, z the point
+// where Q falls below τ (q_threshold), so each term is below τ and so is their convex
+// combination (the reach bound's argument at the actual distance and height). With σ = 0 (free
+// space) the terms are steps and z does not matter.
+bool out_of_reach(const LinkStats& link, double budget_db, double z) {
+  return link.pl_los_db > budget_db + link.sigma_los_db * z &&
+         link.pl_nlos_db > budget_db + link.sigma_nlos_db * z;
+}
+
+}  // namespace
+
+LinkStats link_stats(const BaseStation& station, const Eigen::Vector3d& p_W,
+                     const AerialChannel& channel) {
+  LinkStats link = link_losses(station, p_W, channel);
+  finish_link(link, station, p_W, channel);
+  return link;
+}
+
+LinkStats link_stats(const BaseStation& station, const Eigen::Vector3d& p_W,
+                     const RadioParams& radio) {
+  return link_stats(station, p_W, AerialChannel(radio.model, p_W.z(), radio.carrier_hz));
+}
+
+double max_path_loss_db(const BaseStation& station, double gain_db, const RadioParams& radio) {
+  return station.tx_power_dbm + gain_db - radio.noise_dbm - radio.min_snr_db;
+}
+
+double coverage_probability(const BaseStation& station, const Eigen::Vector3d& p_W,
+                            const RadioParams& radio) {
+  const LinkStats link = link_stats(station, p_W, radio);
+  return coverage_probability(link, max_path_loss_db(station, link.gain_db, radio));
 }
 
 double snr_db(const BaseStation& station, const Eigen::Vector3d& p_W, const RadioParams& radio) {
@@ -71,6 +176,38 @@ LinkQuality best_server(std::span<const BaseStation> stations, const Eigen::Vect
   LinkQuality q;
   if (stations.empty()) {
     q.covered = true;
+    q.p_covered = 1.0;
+    return q;
+  }
+  if (radio.model != RadioModel::free_space) {
+    check_threshold(radio);
+    const AerialChannel channel(radio.model, p_W.z(), radio.carrier_hz);
+    std::vector<LinkStats> links;
+    std::vector<double> mean_mw;
+    links.reserve(stations.size());
+    mean_mw.reserve(stations.size());
+    double total_mw = 0.0;
+    for (const BaseStation& s : stations) {
+      links.push_back(link_stats(s, p_W, channel));
+      mean_mw.push_back(mean_received_power_mw(links.back(), s.tx_power_dbm));
+      total_mw += mean_mw.back();
+    }
+    const double noise_mw = db_to_linear(radio.noise_dbm);
+    double best_p = -1.0;
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < stations.size(); ++i) {
+      const double p =
+          sinr_probability(stations[i], links[i], mean_mw[i], total_mw, noise_mw, radio);
+      if (p > best_p || (p == best_p && stations[i].id < stations[best].id)) {
+        best_p = p;
+        best = i;
+      }
+    }
+    q.best_station = static_cast<int>(best);
+    q.p_covered = best_p;
+    q.covered = best_p >= radio.min_coverage_probability;
+    q.snr_db = linear_to_db(mean_mw[best] / noise_mw);
+    q.sinr_db = linear_to_db(mean_mw[best] / (noise_mw + std::max(total_mw - mean_mw[best], 0.0)));
     return q;
   }
   for (std::size_t i = 0; i < stations.size(); ++i) {
@@ -83,7 +220,52 @@ LinkQuality best_server(std::span<const BaseStation> stations, const Eigen::Vect
   q.sinr_db = sinr_db(stations, static_cast<std::size_t>(q.best_station), p_W, radio);
   q.covered =
       q.snr_db >= radio.min_snr_db && (!radio.min_sinr_db || q.sinr_db >= *radio.min_sinr_db);
+  q.p_covered = q.covered ? 1.0 : 0.0;
   return q;
+}
+
+double reach_bound_m(const BaseStation& station, const RadioParams& radio) {
+  check_threshold(radio);
+  // The largest loss any direction allows: antenna gain at its bound (plus rounding slack).
+  const double gain_db = station.antenna ? max_gain_dbi(*station.antenna) + 1e-9 : 0.0;
+  double target_db = max_path_loss_db(station, gain_db, radio);
+  std::function<double(double)> min_loss_db;
+  if (radio.model == RadioModel::free_space) {
+    min_loss_db = [&](double d_m) { return path_loss_db(d_m, radio.carrier_hz); };
+  } else {
+    // σ over the height range: σ_LoS falls with h (exp(−c·h), floored), σ_NLoS is constant, so
+    // the extremes sit at the two ends of the range.
+    const HeightRange range = height_range(radio.model);
+    const AerialChannel low(radio.model, range.lo_m, radio.carrier_hz);
+    const AerialChannel top(radio.model, range.hi_m, radio.carrier_hz);
+    const double sigma_lo = std::min(
+        {low.sigma_los_db(), top.sigma_los_db(), low.sigma_nlos_db(), top.sigma_nlos_db()});
+    const double sigma_hi = std::max(
+        {low.sigma_los_db(), top.sigma_los_db(), low.sigma_nlos_db(), top.sigma_nlos_db()});
+    // Q((PL − PL_max)/σ) < τ ⇔ PL > PL_max + σ·z; the worst σ is the smallest when z < 0.
+    const double z = q_threshold(radio.min_coverage_probability);
+    target_db += z < 0.0 ? sigma_lo * z : sigma_hi * z;
+    min_loss_db = [top](double d_m) {
+      const AerialChannel::PathLosses pl = top.path_losses_db(d_m);
+      return std::min(pl.los_db, pl.nlos_db);
+    };
+  }
+  target_db += 1e-9;  // rounding of the losses
+  // min_loss_db is non-decreasing in d (positive slopes in log10 d, d clamped at 1 m) and d_3D ≥
+  // d_2D: once it exceeds the target at R, it does for every d_2D ≥ R.
+  const auto beyond = [&](double d_m) { return min_loss_db(d_m) > target_db; };
+  if (beyond(1.0)) return 0.0;
+  double hi = 2.0;
+  while (!beyond(hi)) {
+    hi *= 2.0;
+    if (hi > 1e12) return std::numeric_limits<double>::infinity();
+  }
+  double lo = hi / 2.0;
+  for (int k = 0; k < 200 && hi - lo > 1e-9 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (beyond(mid) ? hi : lo) = mid;
+  }
+  return hi;
 }
 
 CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radio)
@@ -100,6 +282,26 @@ CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radi
   for (double k : snr_gain_m2_) {
     reach2_m2_.push_back(k / min_snr_linear_);
     max_reach_m = std::max(max_reach_m, std::sqrt(reach2_m2_.back()));
+    reach_m_.push_back(std::sqrt(reach2_m2_.back()));
+  }
+  paper_ = radio_.model == RadioModel::free_space &&
+           std::none_of(stations_.begin(), stations_.end(),
+                        [](const BaseStation& s) { return s.antenna.has_value(); });
+  if (!paper_) {
+    // A station's reach is where its p can still reach the threshold (reach_bound_m): outside
+    // it p < threshold at every height, so the bucket lists below stay exact.
+    check_threshold(radio_);
+    noise_mw_ = db_to_linear(radio_.noise_dbm);
+    z_threshold_ =
+        radio_.model == RadioModel::free_space ? 0.0 : q_threshold(radio_.min_coverage_probability);
+    max_reach_m = 0.0;
+    for (std::size_t i = 0; i < stations_.size(); ++i) {
+      const BaseStation& s = stations_[i];
+      max_budget_db_.push_back(
+          max_path_loss_db(s, s.antenna ? max_gain_dbi(*s.antenna) + 1e-9 : 0.0, radio_));
+      reach_m_[i] = reach_bound_m(stations_[i], radio_);
+      max_reach_m = std::max(max_reach_m, reach_m_[i]);
+    }
   }
   // Buckets pay off from a few dozen stations; with SINR every station interferes: no pruning.
   constexpr std::size_t kBucketFrom = 16;
@@ -110,7 +312,7 @@ CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radi
     lo = lo.cwiseMin(p.head<2>());
     hi = hi.cwiseMax(p.head<2>());
   }
-  const double pad_m = max_reach_m + 1.0;  // every ball lies inside [lo − pad, hi + pad]
+  const double pad_m = max_reach_m + 1.0;  // every reach disc lies inside [lo − pad, hi + pad]
   lo.array() -= pad_m;
   hi.array() += pad_m;
   const Eigen::Vector2d extent = hi - lo;
@@ -120,8 +322,9 @@ CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radi
   buckets_y_ = static_cast<int>(std::ceil(extent.y() / bucket_m_)) + 1;
   buckets_.assign(static_cast<std::size_t>(buckets_x_) * buckets_y_, {});
   for (std::size_t i = 0; i < positions_m_.size(); ++i) {
-    // Conservative: the ball's horizontal extent, inflated by a metre (d is clamped at 1 m).
-    const double r = std::sqrt(reach2_m2_[i]) * (1.0 + 1e-9) + 1.0;
+    // Conservative: the reach (the ball's horizontal extent), inflated by a metre (d is clamped
+    // at 1 m).
+    const double r = reach_m_[i] * (1.0 + 1e-9) + 1.0;
     const Eigen::Vector2d c = positions_m_[i].head<2>() - bucket_origin_m_;
     const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - r) / bucket_m_)));
     const int x1 = std::min(buckets_x_ - 1, static_cast<int>(std::floor((c.x() + r) / bucket_m_)));
@@ -144,7 +347,7 @@ const std::vector<int>* CoverageField::bucket_of(const Eigen::Vector3d& p_W) con
 
 bool CoverageField::segment_in_one_ball(const Eigen::Vector3d& a_W,
                                         const Eigen::Vector3d& b_W) const {
-  if (min_sinr_linear_ || stations_.empty()) return false;
+  if (min_sinr_linear_ || stations_.empty() || !paper_) return false;
   const auto inside_both = [&](std::size_t i) {
     const double r2 = reach2_m2_[i] * (1.0 - 1e-9);
     return (a_W - positions_m_[i]).squaredNorm() <= r2 &&
@@ -166,6 +369,7 @@ bool CoverageField::segment_in_one_ball(const Eigen::Vector3d& a_W,
 
 bool CoverageField::covered(const Eigen::Vector3d& p_W) const {
   if (stations_.empty()) return true;
+  if (!paper_) return generic_covered(p_W);
   if (use_buckets_) {
     // SNR only: covered ⇔ max_i SNR_i ≥ S_min ⇔ some station's SNR ≥ S_min.
     const std::vector<int>* bucket = bucket_of(p_W);
@@ -193,7 +397,102 @@ bool CoverageField::covered(const Eigen::Vector3d& p_W) const {
   return best / (1.0 + (total - best)) >= *min_sinr_linear_;
 }
 
+bool CoverageField::generic_covered(const Eigen::Vector3d& p_W) const {
+  const AerialChannel channel(radio_.model, p_W.z(), radio_.carrier_hz);
+  const double threshold = threshold_of(radio_);
+  if (radio_.min_sinr_db) {
+    // Every station's mean power is interference for the others; then covered ⇔ some station's
+    // p ≥ threshold, skipping those whose SNR budget alone already rules it out.
+    thread_local std::vector<LinkStats> links;
+    thread_local std::vector<double> mean_mw;
+    links.clear();
+    mean_mw.clear();
+    double total_mw = 0.0;
+    for (const BaseStation& s : stations_) {
+      links.push_back(link_stats(s, p_W, channel));
+      mean_mw.push_back(mean_received_power_mw(links.back(), s.tx_power_dbm));
+      total_mw += mean_mw.back();
+    }
+    for (std::size_t i = 0; i < stations_.size(); ++i) {
+      if (out_of_reach(links[i], max_path_loss_db(stations_[i], links[i].gain_db, radio_),
+                       z_threshold_)) {
+        continue;
+      }
+      if (sinr_probability(stations_[i], links[i], mean_mw[i], total_mw, noise_mw_, radio_) >=
+          threshold) {
+        return true;
+      }
+    }
+    return false;
+  }
+  // SNR only: covered ⇔ some station's p ≥ threshold; stations outside their reach (the bucket
+  // grid) or out of reach with their best antenna gain at this distance and height cannot be.
+  const auto covers = [&](std::size_t i) {
+    LinkStats link = link_losses(stations_[i], p_W, channel);
+    if (out_of_reach(link, max_budget_db_[i], z_threshold_)) return false;
+    finish_link(link, stations_[i], p_W, channel);
+    return coverage_probability(link, max_path_loss_db(stations_[i], link.gain_db, radio_)) >=
+           threshold;
+  };
+  if (use_buckets_) {
+    const std::vector<int>* bucket = bucket_of(p_W);
+    if (!bucket) return false;
+    for (int i : *bucket) {
+      if (covers(static_cast<std::size_t>(i))) return true;
+    }
+    return false;
+  }
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    if (covers(i)) return true;
+  }
+  return false;
+}
+
+double CoverageField::generic_best_probability(const Eigen::Vector3d& p_W) const {
+  const AerialChannel channel(radio_.model, p_W.z(), radio_.carrier_hz);
+  double best = 0.0;
+  if (!radio_.min_sinr_db) {
+    for (std::size_t i = 0; i < stations_.size(); ++i) {
+      const LinkStats link = link_stats(stations_[i], p_W, channel);
+      best = std::max(
+          best, coverage_probability(link, max_path_loss_db(stations_[i], link.gain_db, radio_)));
+    }
+    return best;
+  }
+  // Two passes: the mean powers (interference), then each station's p against the others.
+  thread_local std::vector<LinkStats> links;
+  thread_local std::vector<double> mean_mw;
+  links.clear();
+  mean_mw.clear();
+  double total_mw = 0.0;
+  for (const BaseStation& s : stations_) {
+    links.push_back(link_stats(s, p_W, channel));
+    mean_mw.push_back(mean_received_power_mw(links.back(), s.tx_power_dbm));
+    total_mw += mean_mw.back();
+  }
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    best = std::max(
+        best, sinr_probability(stations_[i], links[i], mean_mw[i], total_mw, noise_mw_, radio_));
+  }
+  return best;
+}
+
+double CoverageField::best_coverage_probability(const Eigen::Vector3d& p_W) const {
+  if (stations_.empty()) return 1.0;
+  if (paper_) return covered(p_W) ? 1.0 : 0.0;
+  return generic_best_probability(p_W);
+}
+
 double CoverageField::best_snr_db(const Eigen::Vector3d& p_W) const {
+  if (!paper_) {
+    const AerialChannel channel(radio_.model, p_W.z(), radio_.carrier_hz);
+    double best_mw = 0.0;
+    for (const BaseStation& s : stations_) {
+      best_mw =
+          std::max(best_mw, mean_received_power_mw(link_stats(s, p_W, channel), s.tx_power_dbm));
+    }
+    return linear_to_db(best_mw / noise_mw_);
+  }
   double best = 0.0;
   for (std::size_t i = 0; i < positions_m_.size(); ++i) {
     best = std::max(best, snr_gain_m2_[i] / std::max((p_W - positions_m_[i]).squaredNorm(), 1.0));

@@ -1,9 +1,12 @@
-// channel — the paper's radio model: free-space path loss (eq. 2), SNR and SINR at a point, the
-// coverage radius of a station at an altitude (eq. 1), the best server of a point and batched
-// coverage queries.
+// channel — radio coverage of a point: the paper's free-space model (eq. 2: path loss, SNR and
+// SINR, the coverage radius of eq. 1) and the 3GPP aerial models of TR 36.777 (channel/aerial.hpp:
+// coverage probability under LoS/NLoS and shadowing), optional sector antennas
+// (channel/antenna.hpp), the best server of a point and batched coverage queries.
 //
-// External documentation: paper §I-A (eqs. 1–2); SPEC.md "Models the plan must honour".
-// Units: metres, hertz, dB / dBm where the name says so. Unit antenna gains, LoS only.
+// External documentation: paper §I-A (eqs. 1–2); SPEC.md "Models the plan must honour" and
+// "Radio models"; docs/radio.md.
+// Units: metres, hertz, dB / dBm where the name says so. Without an antenna a station is
+// isotropic (the paper's unit gain); with `free_space` (the default) coverage is eq. 2's.
 // Leaf module: depends on Eigen only.
 #pragma once
 
@@ -14,6 +17,9 @@
 #include <span>
 #include <string>
 #include <vector>
+
+#include "channel/aerial.hpp"
+#include "channel/antenna.hpp"
 
 namespace uavplan::channel {
 
@@ -30,6 +36,7 @@ struct BaseStation {
   StationType type{StationType::ground};
   Eigen::Vector3d position_m{0.0, 0.0, 0.0};
   double tx_power_dbm{20.0};
+  std::optional<SectorAntenna> antenna{};  ///< none: isotropic, 0 dBi
 };
 
 /// Link-budget parameters shared by every station (SPEC mission `radio`).
@@ -39,6 +46,9 @@ struct RadioParams {
   double noise_dbm{-94.0};     ///< receiver noise power σ²
   double min_snr_db{10.0};     ///< S_min of eq. 1
   std::optional<double> min_sinr_db;  ///< when set, all other stations interfere (co-channel)
+  RadioModel model{RadioModel::free_space};  ///< SPEC "Radio models"
+  /// Coverage threshold on p for the 3GPP models, in (0, 1]; free space's p is 0 or 1.
+  double min_coverage_probability{0.9};
 };
 
 /// Paper eq. 2: ξ(dB) = 20·log10(d) + 20·log10(f) − 147.55, d the 3D distance.
@@ -49,7 +59,11 @@ double path_loss_db(double distance_m, double carrier_hz);
 /// Channel power gain at the reference distance of 1 m, β0 = 10^(−ξ(1 m)/10) (linear).
 double reference_gain_linear(double carrier_hz);
 
-/// Received power at p_W in dBm: tx_power_dbm − ξ(|p_W − station|).
+/// Antenna gain of the station towards p_W in dBi: 0 without an antenna (antenna_gain_dbi).
+double antenna_gain_dbi(const BaseStation& station, const Eigen::Vector3d& p_W);
+
+/// Free-space received power at p_W in dBm: tx_power_dbm − ξ(|p_W − station|), plus the antenna
+/// gain towards p_W when the station has one.
 double received_power_dbm(const BaseStation& station, const Eigen::Vector3d& p_W,
                           double carrier_hz);
 
@@ -67,46 +81,98 @@ double reference_snr_linear(const BaseStation& station, const RadioParams& radio
 /// Paper eq. 1: at altitude H the station covers the horizontal disc of radius
 /// R = sqrt(γ0/S_min − (H − H_station)²). std::nullopt when γ0/S_min < (H − H_station)²: the
 /// altitude is out of reach everywhere. The same disc as the SNR test (SNR ≥ S_min ⇔ d² ≤
-/// γ0/S_min).
+/// γ0/S_min). The paper's model only: free space and an isotropic antenna, whatever radio.model
+/// and station.antenna say (reach_bound_m bounds the other cases).
 std::optional<double> coverage_radius_m(const BaseStation& station, double altitude_m,
                                         const RadioParams& radio);
+
+/// The link statistics of one station at p_W under radio.model: distances, P_LoS, both losses and
+/// σ at the UAV height p_W.z() (clamped as channel/aerial.hpp says), and the antenna gain. Free
+/// space: P_LoS = 1, both losses eq. 2, σ = 0.
+LinkStats link_stats(const BaseStation& station, const Eigen::Vector3d& p_W,
+                     const RadioParams& radio);
+/// The same with the height-dependent terms already evaluated (channel.height_m() from p_W.z()).
+LinkStats link_stats(const BaseStation& station, const Eigen::Vector3d& p_W,
+                     const AerialChannel& channel);
+
+/// The largest loss the SNR requirement allows: tx_power_dbm + gain_db − noise_dbm − min_snr_db.
+double max_path_loss_db(const BaseStation& station, double gain_db, const RadioParams& radio);
+
+/// SPEC's p of one station at p_W, SNR requirement only (coverage_probability with
+/// max_path_loss_db); 0 or 1 under free space.
+double coverage_probability(const BaseStation& station, const Eigen::Vector3d& p_W,
+                            const RadioParams& radio);
 
 /// What the best server of a point offers.
 struct LinkQuality {
   int best_station{-1};  ///< index into the station list; −1 when there are none
+  /// Of the best station. Free space: its SNR. 3GPP: its mean SNR (mean_received_power_mw over
+  /// the noise), for reporting only: coverage is decided by p_covered.
   double snr_db{-std::numeric_limits<double>::infinity()};
-  double sinr_db{-std::numeric_limits<double>::infinity()};  ///< of the best station
-  bool covered{false};  ///< SPEC: best SNR ≥ min_snr_db (and its SINR ≥ min_sinr_db when set)
+  /// Of the best station, every other station interfering with its (mean) received power.
+  double sinr_db{-std::numeric_limits<double>::infinity()};
+  bool covered{false};    ///< SPEC: the best station meets the requirement (see best_server)
+  double p_covered{0.0};  ///< the best station's p (0 or 1 under free space)
 };
 
-/// Best server by SNR (ties: lowest index). With no stations, covered is true: SPEC says coverage
-/// is then no constraint.
+/// The best server of p_W and whether p_W is covered. With no stations, covered is true (and
+/// p_covered 1): SPEC says coverage is then no constraint.
+/// - free_space: best by SNR (antenna gain included), ties to the lowest index; covered when its
+///   SNR ≥ min_snr_db and, when set, its SINR ≥ min_sinr_db (interference in mW).
+/// - 3GPP: best by p, ties to the lowest id (then index), covered when p ≥
+///   min_coverage_probability. With min_sinr_db, station i's p uses
+///   PL_max = min(tx + g − noise − min_snr, tx + g − 10·log10(N + I_i) − min_sinr), I_i the sum of
+///   the other stations' mean_received_power_mw (mW): both requirements on the serving link's one
+///   shadowing draw, interference at its mean.
+/// Throws std::invalid_argument for a 3GPP model with min_coverage_probability outside (0, 1].
 LinkQuality best_server(std::span<const BaseStation> stations, const Eigen::Vector3d& p_W,
                         const RadioParams& radio);
 
-/// Precomputed linear link budgets of a station list for fast repeated queries: covered(p) needs
-/// no logarithm, only max_i K_i/d_i² against S_min (and the SINR ratio when required).
+/// A horizontal distance beyond which the station's p (SNR requirement) is below
+/// min_coverage_probability at every UAV height (free space: beyond which SNR < min_snr_db).
+/// Sound, not tight: d_3D ≥ d_2D, the antenna gain ≤ max_gain_dbi, every Table B-2 loss is
+/// non-increasing in h (each log10(d_3D) coefficient falls with h, nothing else depends on it), so
+/// the losses at the top height bound all heights from below, and σ ranges over its values at the
+/// two ends of the height range (σ_LoS falls with h). With z the point where Q(z) =
+/// min_coverage_probability (less 1e-9 relative), each state's term is below the threshold once
+/// PL > PL_max + σ·z for the worst σ, hence p (a convex combination) is too. +inf when no finite
+/// distance is found (an absurd link budget).
+double reach_bound_m(const BaseStation& station, const RadioParams& radio);
+
+/// Precomputed link budgets of a station list for fast repeated queries. Free space with isotropic
+/// stations (the paper's model) keeps eq. 1 in the linear domain: covered(p) needs no logarithm,
+/// only max_i K_i/d_i² against S_min (and the SINR ratio when required). Otherwise (a 3GPP model
+/// or a station with an antenna) each query evaluates the model's height terms once and p (or,
+/// under free space, the link budget) per station, stopping at the first station that covers.
 class CoverageField {
  public:
   CoverageField(std::vector<BaseStation> stations, RadioParams radio);
 
-  /// Same answer as best_server(...).covered, up to floating-point rounding at the disc edge.
+  /// Same answer as best_server(...).covered, up to floating-point rounding at the threshold.
   bool covered(const Eigen::Vector3d& p_W) const;
 
-  /// Best SNR in dB over all stations (−inf with none).
+  /// Best SNR in dB over all stations (−inf with none); 3GPP: the best mean SNR.
   double best_snr_db(const Eigen::Vector3d& p_W) const;
+
+  /// The best station's p at p_W (1 with no stations); free space: 1 when covered, else 0.
+  double best_coverage_probability(const Eigen::Vector3d& p_W) const;
 
   /// covered() for every point; out[i] = 1 when points[i] is covered. Sizes must match.
   void covered_batch(std::span<const Eigen::Vector3d> points, std::span<std::uint8_t> out) const;
 
   /// True when, without an SINR constraint, one station's coverage ball (eq. 1: d² ≤ γ0/S_min,
   /// shrunk by 1e-9 relative so that rounding never accepts an uncovered point) holds both a_W
-  /// and b_W: a ball is convex, so the whole segment is covered. False with min_sinr_db set or
-  /// no stations (the caller then samples).
+  /// and b_W: a ball is convex, so the whole segment is covered. False with min_sinr_db set, no
+  /// stations, a 3GPP model or an antenna (no convex region: the caller then samples).
   bool segment_in_one_ball(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
 
   const std::vector<BaseStation>& stations() const { return stations_; }
   const RadioParams& radio() const { return radio_; }
+  /// The horizontal reach the bucket grid prunes with, per station: eq. 1's radius for the
+  /// paper's model, reach_bound_m otherwise.
+  const std::vector<double>& reach_m() const { return reach_m_; }
+  /// True when the bucket grid is in use (no SINR requirement, at least 16 stations, finite reach).
+  bool prunes() const { return use_buckets_; }
 
  private:
   std::vector<BaseStation> stations_;
@@ -116,6 +182,16 @@ class CoverageField {
   double min_snr_linear_{10.0};
   std::optional<double> min_sinr_linear_;
   std::vector<double> reach2_m2_;  ///< K_i/S_min: squared radius of station i's coverage ball
+
+  // Everything but the paper's model: p per station, with the same arithmetic as
+  // coverage_probability(station, p_W, radio), so that pruning can be checked exactly.
+  bool paper_{true};  ///< free space and no antennas: the linear-domain eq. 1 path above
+  double noise_mw_{0.0};
+  double z_threshold_{0.0};            ///< Q(z) < min_coverage_probability beyond z
+  std::vector<double> max_budget_db_;  ///< max_path_loss_db with the antenna's max_gain_dbi
+  std::vector<double> reach_m_;
+  bool generic_covered(const Eigen::Vector3d& p_W) const;
+  double generic_best_probability(const Eigen::Vector3d& p_W) const;
 
   // Without SINR, a point is covered iff it lies in some station's ball, so only stations whose
   // ball reaches the point's column matter: a uniform 2D bucket grid lists, per bucket, the
