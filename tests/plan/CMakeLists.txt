@@ -1,7 +1,7 @@
 uavplan_add_test(test_plan_io SOURCES plan_io_test.cpp LIBS uavplan::plan)
 # The verifier's tests may link channel/ and geometry/: they are the oracles its own model
 # implementations are cross-checked against (the library itself links neither's functions).
-uavplan_add_test(test_plan_verify SOURCES verify_test.cpp models_test.cpp
+uavplan_add_test(test_plan_verify SOURCES verify_test.cpp models_test.cpp radio_3gpp_test.cpp
                  LIBS uavplan::plan uavplan::channel uavplan::geometry uavplan::octomap)
 # A 16 km-scale plan (30 km of trajectory, stations, boxes, zones, OctoMap voxels): passes, one
 # tamper is found, and the time verify takes is printed (no wall-clock assert).
