@@ -11,7 +11,7 @@
 #include "app/plan_commands.hpp"
 #include "coarse/sweep.hpp"
 #include "mission/mission_io.hpp"
-#include "planner/planner.hpp"
+#include "planner/coarse_adapter.hpp"
 #include "render/render.hpp"
 
 namespace uavplan::app {

@@ -83,17 +83,6 @@ struct PlannerResult {
   PlannerStats stats;
 };
 
-/// The coarse map SPEC's --coarse-only accounting uses: uniform cost per macro move
-/// (cell_m/(speed·endurance), cell_m/speed), the mission's power stations, no-fly cells, plus
-/// (issue #3 §1) macro cells in which no voxel centre is covered at any altitude when base
-/// stations are listed. Reasons for cells made no-fly are appended to `notes` when given.
-coarse::MacroMap coarse_only_map(const mission::Mission& m,
-                                 std::vector<std::string>* notes = nullptr);
-
-/// The coarse parameters of a mission (paper rewards/episodes/γ/α; seeds from `seed`).
-coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMethod method,
-                                   std::uint64_t seed);
-
 /// Plans the mission. Infeasible missions come back as plan.feasible = false with a reason naming
 /// the cell or the constraint; only misuse throws.
 PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& options);
