@@ -13,6 +13,7 @@
 #include "channel/channel.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission_io.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::app {
 namespace {
@@ -135,10 +136,10 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     << aerial << " aerial)\n";
   o << "octomap     " << (m.octomap_path ? m.octomap_path->string() : std::string("none")) << "\n";
 
-  const int moves = mission::battery_range_moves(m);
+  const int moves = mission::battery_range_moves(m.uav, m.grid.cell_m);
   o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery) << ") x "
     << val(u.speed_mps) << " m/s x " << val(u.endurance_s) << " s / " << val(g.cell_m)
-    << " m = " << num(mission::battery_range_cells(m), 6)
+    << " m = " << num(mission::battery_range_cells(m.uav, m.grid.cell_m), 6)
     << " cells (SPEC: 800/60 m/s gives 10, 13.333 m/s gives 9)\n";
   o << "radio       carrier " << val(m.radio.carrier_hz / 1e9) << " GHz, noise "
     << val(m.radio.noise_dbm) << " dBm, min SNR " << val(m.radio.min_snr_db) << " dB, min SINR "

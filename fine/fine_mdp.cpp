@@ -28,29 +28,6 @@ void check_uav(const mission::UavParams& uav) {
 
 }  // namespace
 
-double segment_energy(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav) {
-  // SPEC: (length_m / speed_mps + climb_m · climb_s_per_m) / endurance_s, climb = height gained.
-  const double length_m = (b_m - a_m).norm();
-  const double climb_m = std::max(0.0, b_m.z() - a_m.z());
-  return (length_m / uav.speed_mps + climb_m * uav.climb_s_per_m) / uav.endurance_s;
-}
-
-double segment_time_s(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav) {
-  return (b_m - a_m).norm() / uav.speed_mps;
-}
-
-double takeoff_energy(const GridSpec& grid, const mission::UavParams& uav) {
-  const double h = grid.altitudes_m.at(0);
-  return segment_energy({0, 0, 0}, {0, 0, h}, uav);
-}
-
-double landing_energy(const GridSpec& grid, const mission::UavParams& uav) {
-  const double h = grid.altitudes_m.at(0);
-  return segment_energy({0, 0, h}, {0, 0, 0}, uav);
-}
-
 FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission::UavParams& uav)
     : map_(&map), query_(query), uav_(uav) {
   check_uav(uav);
@@ -81,12 +58,12 @@ FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission:
       const Voxel t = geometry::neighbour(v, m);
       if (!geometry::contains(g, t) || !map.can_move(v, m)) continue;
       cost_[s * 6 + static_cast<std::size_t>(act)] =
-          segment_energy(a, geometry::voxel_center_M(g, t), uav);
+          mission::segment_energy(uav, a, geometry::voxel_center_M(g, t));
     }
   }
   goal_cost_.assign(n, -1.0);
   if (query.land) {
-    const double e = landing_energy(g, uav);
+    const double e = mission::landing_energy(uav, g.altitudes_m.at(0));
     for (const Voxel& v : pad_column(g)) {
       if (v.level == 0 && map.ground_link({v.row, v.col}))
         goal_cost_[geometry::voxel_index(g, v)] = e;
@@ -96,7 +73,7 @@ FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission:
   }
   std::vector<double> src(n, kInf);
   if (query.takeoff) {
-    const double e = takeoff_energy(g, uav);
+    const double e = mission::takeoff_energy(uav, g.altitudes_m.at(0));
     for (const Voxel& v : pad_column(g)) {
       if (v.level == 0 && map.ground_link({v.row, v.col})) src[geometry::voxel_index(g, v)] = e;
     }

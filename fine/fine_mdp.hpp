@@ -6,9 +6,10 @@
 // States are voxels; actions the six moves U D L R A W. Blocked voxels and moves whose segment
 // is not free are FORBIDDEN (masked), not penalised: the map is known in advance, and a penalised
 // move could still appear in a learned policy and produce an invalid trajectory.
-// Reward of a move = −(its SPEC energy): (length_m/speed_mps + climb_m·climb_s_per_m)/endurance_s,
-// length one fine cell horizontally, the altitude gap for A/W (gaps may differ), climb only on A.
-// Take-off: from (pad centre, z = 0) to level 0; landing: level 0 to the ground (SPEC events).
+// Reward of a move = −(its SPEC energy, mission/uav_model.hpp): (length_m/speed_mps +
+// climb_m·climb_s_per_m)/endurance_s, length one fine cell horizontally, the altitude gap for A/W
+// (gaps may differ), climb only on A. Take-off: from (pad centre, z = 0) to level 0; landing:
+// level 0 to the ground (SPEC events).
 // Units: energy as a fraction of a full battery, time in seconds, metres.
 #pragma once
 
@@ -22,6 +23,7 @@
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::fine {
 
@@ -32,16 +34,6 @@ struct FineQuery {
   std::vector<geometry::Voxel> goal;  ///< reaching any ends the query; ignored when land
   bool land{false};  ///< end on the ground below a pad cell with a free ground link
 };
-
-/// SPEC energy of one straight segment (fraction of a battery).
-double segment_energy(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav);
-/// SPEC time of one straight segment: length / speed (climbing costs energy, not time).
-double segment_time_s(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav);
-/// Energy of the take-off segment (ground → altitudes_m[0]) and of the landing segment.
-double takeoff_energy(const geometry::GridSpec& grid, const mission::UavParams& uav);
-double landing_energy(const geometry::GridSpec& grid, const mission::UavParams& uav);
 
 /// The fine MDP of one map and query (a small model interface, as the coarse learners use).
 /// States: voxel_index; actions: int(Move). The map must outlive the MDP.

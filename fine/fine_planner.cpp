@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mission/uav_model.hpp"
+
 namespace uavplan::fine {
 
 using geometry::GridSpec;
@@ -58,7 +60,7 @@ FinePath make_path(const FineMdp& mdp, const std::vector<std::size_t>& states) {
   for (std::size_t i = 0; i + 1 < p.waypoints_W.size(); ++i) {
     p.length_m += (p.waypoints_W[i + 1] - p.waypoints_W[i]).norm();
   }
-  p.time_s = p.length_m / uav.speed_mps;
+  p.time_s = mission::flight_time_s(uav, p.length_m);
   return p;
 }
 
@@ -81,10 +83,8 @@ std::vector<double> lower_bounds(const FineMdp& mdp) {
     const Eigen::Vector3d p = geometry::voxel_center_M(g, geometry::voxel_from_index(g, s));
     for (const auto& [q, term] : goals) {
       const Eigen::Vector3d d = (q - p).cwiseAbs();
-      const double e = ((d.x() + d.y() + d.z()) / uav.speed_mps +
-                        std::max(0.0, q.z() - p.z()) * uav.climb_s_per_m) /
-                           uav.endurance_s +
-                       term;
+      const double e =
+          mission::flight_energy(uav, d.x() + d.y() + d.z(), std::max(0.0, q.z() - p.z())) + term;
       h[s] = std::min(h[s], e);
     }
   }

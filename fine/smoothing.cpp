@@ -7,13 +7,14 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "fine/fine_mdp.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::fine {
 
 double path_energy(std::span<const Eigen::Vector3d> pts, const mission::UavParams& uav) {
   double e = 0.0;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) e += segment_energy(pts[i], pts[i + 1], uav);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    e += mission::segment_energy(uav, pts[i], pts[i + 1]);
   return e;
 }
 
@@ -24,7 +25,7 @@ double path_length_m(std::span<const Eigen::Vector3d> pts) {
 }
 
 double path_time_s(std::span<const Eigen::Vector3d> pts, const mission::UavParams& uav) {
-  return path_length_m(pts) / uav.speed_mps;
+  return mission::flight_time_s(uav, path_length_m(pts));
 }
 
 geometry::Box macro_bounds_W(const geometry::GridSpec& grid, const geometry::MacroCell& cell,

@@ -16,18 +16,9 @@
 #include "channel/channel.hpp"
 #include "geometry/grid.hpp"
 #include "geometry/shapes.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::mission {
-
-/// UAV energy and motion parameters (SPEC mission `uav`).
-struct UavParams {
-  double speed_mps{800.0 / 60.0};  ///< paper §II: 800 m/min
-  double endurance_s{600.0};       ///< paper §II: 10 min of flight on a full battery
-  double min_battery{0.0};         ///< paper eq. 4: e ≥ e_min
-  double climb_s_per_m{0.05};      ///< extra energy (seconds of flight) per metre climbed
-  double safety_radius_m{2.0};     ///< clearance to obstacles
-  double recharge_s{0.0};          ///< paper: recharge time ignored
-};
 
 /// Coarse-layer reward table (paper §IV / Algorithm 1).
 struct CoarseRewards {

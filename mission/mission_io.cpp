@@ -667,16 +667,4 @@ Mission read_mission(const std::filesystem::path& file) {
   return parse_mission(buffer.str(), file);
 }
 
-double battery_range_cells(const Mission& m) {
-  return (1.0 - m.uav.min_battery) * m.uav.speed_mps * m.uav.endurance_s / m.grid.cell_m;
-}
-
-int battery_range_moves(const Mission& m) {
-  // 1e-9 absorbs the rounding of 800/60 · 600 / 800 (exactly 10) without turning 9.99975 into 10.
-  const double cells = battery_range_cells(m);
-  const double capped =
-      std::min(cells + 1e-9, static_cast<double>(std::numeric_limits<int>::max()));
-  return static_cast<int>(std::floor(capped));
-}
-
 }  // namespace uavplan::mission

@@ -41,11 +41,4 @@ Mission read_mission(const std::filesystem::path& file);
 /// the base for relative `octomap` paths (its parent folder). Throws InputError only.
 Mission parse_mission(std::string_view json_text, const std::filesystem::path& source_name);
 
-/// Battery range of the coarse accounting (SPEC `--coarse-only`): whole macro moves on one charge,
-/// floor((1 − min_battery)·speed·endurance / cell_m), with a 1e-9 tolerance so that 800/60 m/s ×
-/// 600 s / 800 m counts 10 moves (SPEC: 13.333 m/s gives 9).
-int battery_range_moves(const Mission& m);
-/// The same range as a real number of cell lengths, (1 − min_battery)·speed·endurance / cell_m.
-double battery_range_cells(const Mission& m);
-
 }  // namespace uavplan::mission

@@ -5,6 +5,8 @@
 #include <limits>
 #include <queue>
 
+#include "mission/uav_model.hpp"
+
 namespace uavplan::planner {
 
 using geometry::GridSpec;
@@ -15,11 +17,6 @@ using geometry::Voxel;
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
-
-double move_time_s(const GridSpec& g, const Voxel& a, const Voxel& b,
-                   const mission::UavParams& uav) {
-  return (geometry::voxel_center_M(g, a) - geometry::voxel_center_M(g, b)).norm() / uav.speed_mps;
-}
 
 // Dijkstra over the allowed moves of the MDP, forward from seeds or backward to them.
 Field energy_field(const fine::FineMdp& mdp, const std::vector<Seed>& seeds, bool backward,
@@ -60,7 +57,10 @@ Field energy_field(const fine::FineMdp& mdp, const std::vector<Seed>& seeds, boo
       const double e1 = e + c;
       if (e1 < f.energy[p]) {
         f.energy[p] = e1;
-        f.time_s[p] = f.time_s[s] + move_time_s(g, vs, geometry::voxel_from_index(g, p), uav);
+        f.time_s[p] =
+            f.time_s[s] +
+            mission::segment_time_s(uav, geometry::voxel_center_M(g, vs),
+                                    geometry::voxel_center_M(g, geometry::voxel_from_index(g, p)));
         open.push({e1, p});
       }
     }
@@ -139,7 +139,7 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     qt.takeoff = true;
     const fine::FineMdp mdp(map, qt, m.uav);
     std::vector<Seed> seeds;
-    const double t_takeoff = g.altitudes_m.front() / m.uav.speed_mps;
+    const double t_takeoff = mission::takeoff_time_s(m.uav, g.altitudes_m.front());
     for (const auto& [s, e] : mdp.sources()) seeds.push_back({s, e, t_takeoff});
     cf.takeoff_ok = !seeds.empty();
     cf.from_hub = on_faces(energy_field(mdp, seeds, false, m.uav), g);
@@ -149,7 +149,7 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     ql.land = true;
     const fine::FineMdp mdp(map, ql, m.uav);
     std::vector<Seed> seeds;
-    const double t_land = g.altitudes_m.front() / m.uav.speed_mps;
+    const double t_land = mission::landing_time_s(m.uav, g.altitudes_m.front());
     for (std::size_t s = 0; s < mdp.num_states(); ++s) {
       if (const auto c = mdp.terminal_cost(s)) seeds.push_back({s, *c, t_land});
     }

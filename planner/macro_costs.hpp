@@ -34,9 +34,6 @@ struct Seed {
   double time_s;
 };
 
-double move_time_s(const geometry::GridSpec& g, const geometry::Voxel& a, const geometry::Voxel& b,
-                   const mission::UavParams& uav);
-
 // Dijkstra over the allowed moves of the MDP, forward from seeds or backward to them.
 Field energy_field(const fine::FineMdp& mdp, const std::vector<Seed>& seeds, bool backward,
                    const mission::UavParams& uav);

@@ -17,6 +17,7 @@
 #include "fine/smoothing.hpp"
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
+#include "mission/uav_model.hpp"
 #include "planner/coarse_adapter.hpp"
 #include "planner/detail/parallel.hpp"
 #include "planner/macro_costs.hpp"
@@ -137,7 +138,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     res.plan.summary.time_s = r.time_s;
     res.plan.summary.distance_m = r.moves() * g.cell_m;
     // Uniform costs (SPEC --coarse-only accounting): every macro move draws the same energy.
-    res.plan.summary.energy = r.moves() * (g.cell_m / (m.uav.speed_mps * m.uav.endurance_s));
+    res.plan.summary.energy = r.moves() * mission::macro_move_energy(m.uav, g.cell_m);
     res.plan.summary.min_battery = r.min_battery;
     res.plan.summary.recharges =
         static_cast<int>(std::count_if(res.plan.route.begin(), res.plan.route.end(),
@@ -174,8 +175,8 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       const Eigen::Vector3d c =
           geometry::voxel_center_W(g, cur, geometry::voxel_from_index(g, cand[k].second));
       if (space.segment_free(p, c)) {
-        air_entry = Seed{cand[k].second, fine::segment_energy(p, c, m.uav),
-                         fine::segment_time_s(p, c, m.uav)};
+        air_entry = Seed{cand[k].second, mission::segment_energy(m.uav, p, c),
+                         mission::segment_time_s(m.uav, p, c)};
         break;
       }
     }
@@ -260,10 +261,11 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
           const Eigen::Vector3d a = geometry::voxel_center_W(g, c, e.from);
           const Eigen::Vector3d b = geometry::voxel_center_W(g, n, e.to);
           const double en = fc.from_hub.energy_at(g, face, e.from) +
-                            fine::segment_energy(a, b, m.uav) + fn.to_hub.energy_at(g, back, e.to);
+                            mission::segment_energy(m.uav, a, b) +
+                            fn.to_hub.energy_at(g, back, e.to);
           if (en < best_e) {
             best_e = en;
-            best_t = fc.from_hub.time_at(g, face, e.from) + fine::segment_time_s(a, b, m.uav) +
+            best_t = fc.from_hub.time_at(g, face, e.from) + mission::segment_time_s(m.uav, a, b) +
                      fn.to_hub.time_at(g, back, e.to);
           }
         }
@@ -381,8 +383,8 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       for (std::size_t w = 1; w < st.waypoints.size(); ++w) {
         const int ri = st.waypoint_route_index[w];
         if (ri > a && ri <= v) {
-          real += fine::segment_energy(st.waypoints[w - 1].position_m, st.waypoints[w].position_m,
-                                       m.uav);
+          real += mission::segment_energy(m.uav, st.waypoints[w - 1].position_m,
+                                          st.waypoints[w].position_m);
         }
       }
       if (attempt >= opt.max_replans || v == 0) {

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "fine/fine_mdp.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission_io.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::planner {
 
@@ -52,8 +52,8 @@ FlightState flight_state_at(const plan::Plan& p, const mission::UavParams& uav, 
   //    and time of the flown part from the SPEC energy model (what verify recomputes).
   const double f = (T - depart_s) / (w[i + 1].t_s - depart_s);
   s.position_m = w[i].position_m + f * (w[i + 1].position_m - w[i].position_m);
-  s.battery = leave_b - fine::segment_energy(w[i].position_m, s.position_m, uav);
-  s.t_s = depart_s + fine::segment_time_s(w[i].position_m, s.position_m, uav);
+  s.battery = leave_b - mission::segment_energy(uav, w[i].position_m, s.position_m);
+  s.t_s = depart_s + mission::segment_time_s(uav, w[i].position_m, s.position_m);
   s.interpolated = true;
   return s;
 }
@@ -119,7 +119,7 @@ void fill_summary(plan::Plan& p, const mission::UavParams& uav) {
   for (std::size_t i = 0; i < w.size(); ++i) {
     if (i > 0) {
       s.distance_m += (w[i].position_m - w[i - 1].position_m).norm();
-      s.energy += fine::segment_energy(w[i - 1].position_m, w[i].position_m, uav);
+      s.energy += mission::segment_energy(uav, w[i - 1].position_m, w[i].position_m);
     }
     s.min_battery = std::min(s.min_battery, w[i].battery);
     if (w[i].event == plan::WaypointEvent::recharge) ++s.recharges;

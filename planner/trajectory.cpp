@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "fine/fine_mdp.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::planner {
 
@@ -22,10 +22,10 @@ Stitched stitch(const std::vector<Piece>& pieces, const mission::Mission& m,
           // The same point ends one piece and starts the next (the pad at a recharge stop).
           continue;
         }
-        const double e = fine::segment_energy(prev, x, m.uav);
+        const double e = mission::segment_energy(m.uav, prev, x);
         const double len = (x - prev).norm();
         battery -= e;
-        t += fine::segment_time_s(prev, x, m.uav);
+        t += mission::segment_time_s(m.uav, prev, x);
         st.distance_m += len;
         st.energy += e;
       }

@@ -29,6 +29,7 @@
 
 #include "fine/fine_planner.hpp"
 #include "fine/smoothing.hpp"
+#include "mission/uav_model.hpp"
 #include "tests/fine/random_cells.hpp"
 
 namespace ob = ompl::base;
@@ -82,7 +83,7 @@ class EnergyObjective : public ob::OptimizationObjective {
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    return ob::Cost(fine::segment_energy(to_vec(s1), to_vec(s2), uav_));
+    return ob::Cost(mission::segment_energy(uav_, to_vec(s1), to_vec(s2)));
   }
   ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
     return motionCost(s1, s2);  // the straight line is the cheapest motion: admissible

@@ -40,8 +40,8 @@ TEST_F(OpenCell, MoveCostsAreTheSpecEnergy) {
   EXPECT_NEAR(mdp.cost(s, static_cast<int>(Move::U)), kCell, 1e-15);
   EXPECT_NEAR(mdp.cost(s, static_cast<int>(Move::A)), 2.5 / 600.0, 1e-15);
   EXPECT_NEAR(mdp.cost(s, static_cast<int>(Move::W)), 1.5 / 600.0, 1e-15);
-  EXPECT_NEAR(takeoff_energy(m.grid, m.uav), 5.0 / 600.0, 1e-15);
-  EXPECT_NEAR(landing_energy(m.grid, m.uav), 3.0 / 600.0, 1e-15);
+  EXPECT_NEAR(mission::takeoff_energy(m.uav, m.grid.altitudes_m.front()), 5.0 / 600.0, 1e-15);
+  EXPECT_NEAR(mission::landing_energy(m.uav, m.grid.altitudes_m.front()), 3.0 / 600.0, 1e-15);
   const FineMdp::Step st = mdp.step(s, static_cast<int>(Move::R));
   EXPECT_EQ(st.s1, geometry::voxel_index(m.grid, {10, 6, 1}));
   EXPECT_NEAR(st.reward, -kCell, 1e-15);

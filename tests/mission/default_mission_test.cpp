@@ -94,7 +94,7 @@ TEST(DefaultMission, PaperGridBatteryAndCounts) {
   EXPECT_EQ(m.destination, (MacroCell{14, 14}));
   EXPECT_EQ(m.uav.speed_mps, 800.0 / 60.0);
   EXPECT_EQ(m.uav.endurance_s, 600.0);
-  EXPECT_EQ(uavplan::mission::battery_range_moves(m), 10);
+  EXPECT_EQ(uavplan::mission::battery_range_moves(m.uav, m.grid.cell_m), 10);
   EXPECT_GE(m.power_stations.size(), 20u);
   EXPECT_LE(m.power_stations.size(), 30u);
   EXPECT_GE(m.no_fly_zones.size(), 2u);

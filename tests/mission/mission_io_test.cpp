@@ -188,23 +188,23 @@ TEST(MissionReader, ReadMissionMatchesParseMission) {
 
 TEST(BatteryRange, PaperValuesGiveTenMoves) {
   Mission m;  // 800/60 m/s, 600 s, 800 m cells
-  EXPECT_EQ(uavplan::mission::battery_range_moves(m), 10);
-  EXPECT_NEAR(uavplan::mission::battery_range_cells(m), 10.0, 1e-12);
+  EXPECT_EQ(uavplan::mission::battery_range_moves(m.uav, m.grid.cell_m), 10);
+  EXPECT_NEAR(uavplan::mission::battery_range_cells(m.uav, m.grid.cell_m), 10.0, 1e-12);
 }
 
 TEST(BatteryRange, SpecRoundedSpeedGivesNine) {
   Mission m;
   m.uav.speed_mps = 13.333;  // 7999.8 m per charge
-  EXPECT_EQ(uavplan::mission::battery_range_moves(m), 9);
-  EXPECT_NEAR(uavplan::mission::battery_range_cells(m), 9.99975, 1e-12);
+  EXPECT_EQ(uavplan::mission::battery_range_moves(m.uav, m.grid.cell_m), 9);
+  EXPECT_NEAR(uavplan::mission::battery_range_cells(m.uav, m.grid.cell_m), 9.99975, 1e-12);
 }
 
 TEST(BatteryRange, MinBatteryReservesPartOfTheCharge) {
   Mission m;
   m.uav.min_battery = 0.3;  // 70 % of 10 cells
-  EXPECT_EQ(uavplan::mission::battery_range_moves(m), 7);
+  EXPECT_EQ(uavplan::mission::battery_range_moves(m.uav, m.grid.cell_m), 7);
   m.uav.min_battery = 0.35;
-  EXPECT_EQ(uavplan::mission::battery_range_moves(m), 6);
+  EXPECT_EQ(uavplan::mission::battery_range_moves(m.uav, m.grid.cell_m), 6);
 }
 
 }  // namespace

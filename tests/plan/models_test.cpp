@@ -1,5 +1,6 @@
 // Cross-checks of the verifier's own model implementations (plan/detail/models.hpp) against
-// channel/ and geometry/, on seeded random cases, plus hand-computed values.
+// channel/, geometry/ and the planner's UAV model (mission/uav_model.hpp), on seeded random
+// cases, plus hand-computed values.
 #include "plan/detail/models.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "channel/channel.hpp"
 #include "geometry/grid.hpp"
 #include "geometry/shapes.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::plan::detail {
 namespace {
@@ -127,6 +129,24 @@ TEST(VerifyModels, SegmentEnergyHandValues) {
   EXPECT_DOUBLE_EQ(segment_energy({0, 0, 10}, {0, 0, 0}, 10.0, 0.05, 100.0), 0.01);
   // SPEC example: 40 m climb at 13.333 m/s, 600 s: (3 + 2)/600 = 0.008333.
   EXPECT_NEAR(segment_energy({0, 0, 0}, {0, 0, 40}, 40.0 / 3.0, 0.05, 600.0), 5.0 / 600.0, 1e-15);
+}
+
+TEST(VerifyModels, SegmentEnergyMatchesThePlannersUavModel) {
+  // The verifier's energy model is its own code; the planner's is mission/uav_model.hpp. They
+  // must agree on every segment, or verify would reject (or pass) plans for the wrong reason.
+  std::mt19937_64 rng(20260301);
+  std::uniform_real_distribution<double> xy(0.0, 16000.0), z(0.0, 300.0), speed(1.0, 40.0),
+      endurance(60.0, 3600.0), climb(0.0, 0.2);
+  for (int trial = 0; trial < 1000; ++trial) {
+    mission::UavParams u;
+    u.speed_mps = speed(rng);
+    u.endurance_s = endurance(rng);
+    u.climb_s_per_m = climb(rng);
+    const Eigen::Vector3d a(xy(rng), xy(rng), z(rng)), b(xy(rng), xy(rng), z(rng));
+    const double planner = mission::segment_energy(u, a, b);
+    const double verifier = segment_energy(a, b, u.speed_mps, u.climb_s_per_m, u.endurance_s);
+    ASSERT_NEAR(planner, verifier, 1e-15 * (1.0 + planner)) << trial;
+  }
 }
 
 TEST(VerifyModels, MacroCellOfPoint) {
