@@ -107,17 +107,34 @@ FineMdp::Step FineMdp::step(std::size_t s, int a) const {
 }
 
 std::vector<std::uint8_t> FineMdp::can_reach_goal() const {
-  const GridSpec& g = map_->grid;
-  const std::size_t n = num_states();
+  return fine::can_reach_goal(*map_, query_.goal, query_.land);
+}
+
+std::vector<std::uint8_t> can_reach_goal(const FineVoxelMap& map, std::span<const Voxel> goal,
+                                         bool land) {
+  const GridSpec& g = map.grid;
+  const std::size_t n = map.voxel_count();
   std::vector<std::uint8_t> reach(n, 0);
   std::deque<std::size_t> queue;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (is_goal(s)) {
-      reach[s] = 1;
-      queue.push_back(s);
+  const auto add_goal = [&](const Voxel& v) {
+    const std::size_t s = geometry::voxel_index(g, v);
+    if (reach[s]) return;
+    reach[s] = 1;
+    queue.push_back(s);
+  };
+  if (land) {
+    for (const Voxel& v : pad_column(g)) {
+      if (v.level == 0 && map.ground_link({v.row, v.col})) add_goal(v);
+    }
+  } else {
+    for (const Voxel& v : goal) {
+      if (!geometry::contains(g, v)) {
+        throw std::invalid_argument("can_reach_goal: a goal voxel is outside the fine grid");
+      }
+      add_goal(v);
     }
   }
-  // Backward flood fill: p reaches when some allowed move p → t has t reaching.
+  // Backward flood fill: p reaches when some flyable move p → t inside the cell has t reaching.
   while (!queue.empty()) {
     const std::size_t t = queue.front();
     queue.pop_front();
@@ -127,7 +144,7 @@ std::vector<std::uint8_t> FineMdp::can_reach_goal() const {
       const Voxel vp = geometry::neighbour(vt, opposite(m));  // p such that p --m--> t
       if (!geometry::contains(g, vp)) continue;
       const std::size_t p = geometry::voxel_index(g, vp);
-      if (reach[p] || !allowed(p, a)) continue;
+      if (reach[p] || !map.can_move(vp, m)) continue;
       reach[p] = 1;
       queue.push_back(p);
     }

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "fine/voxel_map.hpp"
@@ -67,7 +68,8 @@ class FineMdp {
   Step step(std::size_t s, int a) const;
 
   /// States from which some goal can be reached through allowed moves (backward flood fill),
-  /// 1 per state: reachability, not values.
+  /// 1 per state: reachability, not values. The same as fine::can_reach_goal(map(),
+  /// query().goal, query().land).
   std::vector<std::uint8_t> can_reach_goal() const;
 
   const FineVoxelMap& map() const { return *map_; }
@@ -82,5 +84,13 @@ class FineMdp {
   std::vector<double> goal_cost_;  ///< per s; −1 when not a goal
   std::vector<std::pair<std::size_t, double>> sources_;
 };
+
+/// Voxels of the map from which a goal can be reached through flyable moves (a backward flood
+/// fill, 1 per voxel): reachability needs no start, hence no query. `land`: the goals are the
+/// level-0 pad voxels whose ground link is free (`goal` is ignored); otherwise the voxels of
+/// `goal` (none reach when it is empty). Throws std::invalid_argument for a goal voxel outside
+/// the fine grid.
+std::vector<std::uint8_t> can_reach_goal(const FineVoxelMap& map,
+                                         std::span<const geometry::Voxel> goal, bool land);
 
 }  // namespace uavplan::fine

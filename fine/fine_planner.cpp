@@ -146,6 +146,54 @@ FinePath solve_exact(const FineVoxelMap& map, const FineQuery& query,
   return make_path(mdp, states);
 }
 
+EnergyField energy_field(const FineMdp& mdp, std::span<const FieldSeed> seeds,
+                         FieldDirection direction) {
+  const GridSpec& g = mdp.map().grid;
+  const mission::UavParams& uav = mdp.uav();
+  const std::size_t n = mdp.num_states();
+  EnergyField f{std::vector<double>(n, kInf), std::vector<double>(n, kInf)};
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (const FieldSeed& s : seeds) {
+    if (s.energy < f.energy[s.state]) {
+      f.energy[s.state] = s.energy;
+      f.time_s[s.state] = s.time_s;
+      open.push({s.energy, s.state});
+    }
+  }
+  while (!open.empty()) {
+    const auto [e, s] = open.top();
+    open.pop();
+    if (e > f.energy[s]) continue;
+    const Voxel vs = geometry::voxel_from_index(g, s);
+    for (int a = 0; a < 6; ++a) {
+      std::size_t p;  // the state the label extends to: s --a--> p, or p --a--> s backward
+      double c;
+      if (direction == FieldDirection::forward) {
+        if (!mdp.allowed(s, a)) continue;
+        p = mdp.next(s, a);
+        c = mdp.cost(s, a);
+      } else {
+        const Voxel vp = geometry::neighbour(vs, opposite(static_cast<Move>(a)));
+        if (!geometry::contains(g, vp)) continue;
+        p = geometry::voxel_index(g, vp);
+        if (!mdp.allowed(p, a)) continue;
+        c = mdp.cost(p, a);
+      }
+      const double e1 = e + c;
+      if (e1 < f.energy[p]) {
+        f.energy[p] = e1;
+        f.time_s[p] =
+            f.time_s[s] +
+            mission::segment_time_s(uav, geometry::voxel_center_M(g, vs),
+                                    geometry::voxel_center_M(g, geometry::voxel_from_index(g, p)));
+        open.push({e1, p});
+      }
+    }
+  }
+  return f;
+}
+
 FinePath solve_q(const FineVoxelMap& map, const FineQuery& query, const mission::UavParams& uav,
                  const FineQParams& params, std::uint64_t seed) {
   if (params.max_episodes < 1 || params.max_steps_per_episode < 0 ||

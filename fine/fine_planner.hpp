@@ -1,6 +1,7 @@
 // fine/fine_planner — the two solvers of the fine MDP (fine/fine_mdp.hpp) behind one interface:
 // `exact` (Dijkstra on energy over voxels, multi-source / multi-goal; the reference) and `q`
-// (a tabular Q-learner, seeded, with an episode budget and a convergence test).
+// (a tabular Q-learner, seeded, with an episode budget and a convergence test); beside them the
+// least-energy field over the same moves from (or to) a seed set, which prices macro moves.
 //
 // The Q-learner (why it reliably gets the exact optimum): the MDP is deterministic and episodic,
 // so it uses α = 1 and γ = 1 (the sample backup then equals the expected one) and reward =
@@ -16,7 +17,9 @@
 // values: no warm start). Units: energy in batteries, time in seconds, metres.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -49,6 +52,30 @@ struct FinePath {
 /// Dijkstra on energy (ties broken by voxel index: deterministic). The reference.
 FinePath solve_exact(const FineVoxelMap& map, const FineQuery& query,
                      const mission::UavParams& uav);
+
+/// Which way an energy field runs: from the seeds along the moves, or to the seeds against them.
+enum class FieldDirection { forward, backward };
+
+/// A state where an energy field starts (forward) or ends (backward), with the energy and time
+/// already spent there (e.g. the take-off, or the landing still to come).
+struct FieldSeed {
+  std::size_t state;
+  double energy;
+  double time_s;
+};
+
+/// Least energy over the MDP's allowed moves per state, with the time along that least-energy
+/// path; +inf where no path exists. The query's start and goal play no part (only the moves do).
+struct EnergyField {
+  std::vector<double> energy;
+  std::vector<double> time_s;
+};
+
+/// Dijkstra on energy: forward, the least energy from any seed to every state; backward, from
+/// every state to any seed. Ties keep the first label settled (deterministic). Time per SPEC
+/// (length / speed, mission/uav_model.hpp).
+EnergyField energy_field(const FineMdp& mdp, std::span<const FieldSeed> seeds,
+                         FieldDirection direction);
 
 /// Q-learner parameters (defaults chosen by the quality study in docs/fine.md).
 struct FineQParams {

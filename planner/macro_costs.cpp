@@ -18,56 +18,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-// Dijkstra over the allowed moves of the MDP, forward from seeds or backward to them.
-Field energy_field(const fine::FineMdp& mdp, const std::vector<Seed>& seeds, bool backward,
-                   const mission::UavParams& uav) {
-  const GridSpec& g = mdp.map().grid;
-  const std::size_t n = mdp.num_states();
-  Field f{std::vector<double>(n, kInf), std::vector<double>(n, kInf)};
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  for (const Seed& s : seeds) {
-    if (s.energy < f.energy[s.state]) {
-      f.energy[s.state] = s.energy;
-      f.time_s[s.state] = s.time_s;
-      open.push({s.energy, s.state});
-    }
-  }
-  while (!open.empty()) {
-    const auto [e, s] = open.top();
-    open.pop();
-    if (e > f.energy[s]) continue;
-    const Voxel vs = geometry::voxel_from_index(g, s);
-    for (int a = 0; a < 6; ++a) {
-      const auto m = static_cast<Move>(a);
-      std::size_t p;
-      double c;
-      if (!backward) {
-        if (!mdp.allowed(s, a)) continue;
-        p = mdp.next(s, a);
-        c = mdp.cost(s, a);
-      } else {
-        // p --m--> s: p is one step against m.
-        const Voxel vp = geometry::neighbour(vs, fine::opposite(m));
-        if (!geometry::contains(g, vp)) continue;
-        p = geometry::voxel_index(g, vp);
-        if (!mdp.allowed(p, a)) continue;
-        c = mdp.cost(p, a);
-      }
-      const double e1 = e + c;
-      if (e1 < f.energy[p]) {
-        f.energy[p] = e1;
-        f.time_s[p] =
-            f.time_s[s] +
-            mission::segment_time_s(uav, geometry::voxel_center_M(g, vs),
-                                    geometry::voxel_center_M(g, geometry::voxel_from_index(g, p)));
-        open.push({e1, p});
-      }
-    }
-  }
-  return f;
-}
-
 // The hub of a macro cell: its free pad-column voxels (the paper's cell centre); where the whole
 // pad column is blocked, the free voxels horizontally nearest to the centre.
 std::vector<Voxel> hub_voxels(const fine::FineVoxelMap& map) {
@@ -93,7 +43,7 @@ std::vector<Voxel> hub_voxels(const fine::FineVoxelMap& map) {
   return hub;
 }
 
-FaceField on_faces(const Field& f, const GridSpec& g) {
+FaceField on_faces(const fine::EnergyField& f, const GridSpec& g) {
   FaceField out;
   if (f.energy.empty()) return out;
   for (Move face : {Move::U, Move::D, Move::L, Move::R}) {
@@ -113,7 +63,7 @@ FaceField on_faces(const Field& f, const GridSpec& g) {
 // `air`: re-planning mid-air — whether the UAV flies (no take-off anywhere) and, for its current
 // cell, the entry voxel seed (energy and time of the straight segment from its position).
 CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m, bool airborne,
-                          const std::optional<Seed>& air_entry) {
+                          const std::optional<fine::FieldSeed>& air_entry) {
   CellFields cf;
   cf.hub = hub_voxels(map);
   for (const Voxel& v : fine::pad_column(map.grid)) {
@@ -125,41 +75,43 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
     const Voxel e = geometry::voxel_from_index(g, air_entry->state);
     const fine::FineQuery qa{.start = {e}, .takeoff = false, .goal = {e}, .land = false};
     const fine::FineMdp mdp(map, qa, m.uav);
-    cf.from_hub = on_faces(energy_field(mdp, {*air_entry}, false, m.uav), g);
+    cf.from_hub = on_faces(
+        fine::energy_field(mdp, std::span(&*air_entry, 1), fine::FieldDirection::forward), g);
   }
   if (cf.hub.empty()) return cf;
   const bool is_start = !airborne && map.cell == m.start, is_dest = map.cell == m.destination;
 
   fine::FineQuery q{.start = cf.hub, .takeoff = false, .goal = cf.hub, .land = false};
-  std::vector<Seed> hub_seeds;
+  std::vector<fine::FieldSeed> hub_seeds;
   for (const Voxel& v : cf.hub) hub_seeds.push_back({geometry::voxel_index(g, v), 0.0, 0.0});
 
   if (is_start) {
     fine::FineQuery qt = q;
     qt.takeoff = true;
     const fine::FineMdp mdp(map, qt, m.uav);
-    std::vector<Seed> seeds;
+    std::vector<fine::FieldSeed> seeds;
     const double t_takeoff = mission::takeoff_time_s(m.uav, g.altitudes_m.front());
     for (const auto& [s, e] : mdp.sources()) seeds.push_back({s, e, t_takeoff});
     cf.takeoff_ok = !seeds.empty();
-    cf.from_hub = on_faces(energy_field(mdp, seeds, false, m.uav), g);
+    cf.from_hub = on_faces(fine::energy_field(mdp, seeds, fine::FieldDirection::forward), g);
   }
   if (is_dest) {
     fine::FineQuery ql = q;
     ql.land = true;
     const fine::FineMdp mdp(map, ql, m.uav);
-    std::vector<Seed> seeds;
+    std::vector<fine::FieldSeed> seeds;
     const double t_land = mission::landing_time_s(m.uav, g.altitudes_m.front());
     for (std::size_t s = 0; s < mdp.num_states(); ++s) {
       if (const auto c = mdp.terminal_cost(s)) seeds.push_back({s, *c, t_land});
     }
     cf.landing_ok = !seeds.empty();
-    cf.to_hub = on_faces(energy_field(mdp, seeds, true, m.uav), g);
+    cf.to_hub = on_faces(fine::energy_field(mdp, seeds, fine::FieldDirection::backward), g);
   }
   const fine::FineMdp mdp(map, q, m.uav);
   if (!is_start && !air_entry)
-    cf.from_hub = on_faces(energy_field(mdp, hub_seeds, false, m.uav), g);
-  if (!is_dest) cf.to_hub = on_faces(energy_field(mdp, hub_seeds, true, m.uav), g);
+    cf.from_hub = on_faces(fine::energy_field(mdp, hub_seeds, fine::FieldDirection::forward), g);
+  if (!is_dest)
+    cf.to_hub = on_faces(fine::energy_field(mdp, hub_seeds, fine::FieldDirection::backward), g);
   return cf;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fine/fine_mdp.hpp"
+#include "fine/fine_planner.hpp"
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission.hpp"
@@ -22,21 +23,6 @@ namespace uavplan::planner {
 // to the hub (backward), with the time along the least-energy path. A macro move's coarse cost
 // is hub → face → neighbour's hub: the paper's centre-to-centre macro move (§II), priced by the
 // fine level.
-
-struct Field {
-  std::vector<double> energy;
-  std::vector<double> time_s;
-};
-
-struct Seed {
-  std::size_t state;
-  double energy;
-  double time_s;
-};
-
-// Dijkstra over the allowed moves of the MDP, forward from seeds or backward to them.
-Field energy_field(const fine::FineMdp& mdp, const std::vector<Seed>& seeds, bool backward,
-                   const mission::UavParams& uav);
 
 // The hub of a macro cell: its free pad-column voxels (the paper's cell centre); where the whole
 // pad column is blocked, the free voxels horizontally nearest to the centre.
@@ -64,7 +50,7 @@ struct FaceField {
   }
 };
 
-FaceField on_faces(const Field& f, const geometry::GridSpec& g);
+FaceField on_faces(const fine::EnergyField& f, const geometry::GridSpec& g);
 
 struct CellFields {
   std::vector<geometry::Voxel> hub;
@@ -78,7 +64,7 @@ struct CellFields {
 // `air`: re-planning mid-air — whether the UAV flies (no take-off anywhere) and, for its current
 // cell, the entry voxel seed (energy and time of the straight segment from its position).
 CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m, bool airborne,
-                          const std::optional<Seed>& air_entry);
+                          const std::optional<fine::FieldSeed>& air_entry);
 
 // What the fine level knows about the whole grid, computed once per plan.
 struct FineWorld {

@@ -159,7 +159,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
   t0 = Clock::now();
   // Mid-air: the UAV joins the voxel grid of its cell at the nearest free voxel centre that a
   // free straight segment reaches (sampled like every other segment, fine::FreeSpace).
-  std::optional<Seed> air_entry;
+  std::optional<fine::FieldSeed> air_entry;
   if (air) {
     const Eigen::Vector3d& p = opt.airborne->position_m;
     const fine::FineVoxelMap& cm = fw.maps[geometry::macro_index(g, cur)];
@@ -175,8 +175,8 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
       const Eigen::Vector3d c =
           geometry::voxel_center_W(g, cur, geometry::voxel_from_index(g, cand[k].second));
       if (space.segment_free(p, c)) {
-        air_entry = Seed{cand[k].second, mission::segment_energy(m.uav, p, c),
-                         mission::segment_time_s(m.uav, p, c)};
+        air_entry = fine::FieldSeed{cand[k].second, mission::segment_energy(m.uav, p, c),
+                                    mission::segment_time_s(m.uav, p, c)};
         break;
       }
     }

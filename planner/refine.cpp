@@ -27,16 +27,6 @@ std::vector<Voxel> voxels_where(const GridSpec& g, const std::vector<std::uint8_
   return out;
 }
 
-std::vector<std::uint8_t> reach_set(const fine::FineVoxelMap& map, const std::vector<Voxel>& goal,
-                                    bool land, const mission::UavParams& uav) {
-  fine::FineQuery q;
-  q.start = {Voxel{0, 0, 0}};  // unused by the flood fill
-  q.goal = goal;
-  q.land = land;
-  if (!land && goal.empty()) return std::vector<std::uint8_t>(map.voxel_count(), 0);
-  return fine::FineMdp(map, q, uav).can_reach_goal();
-}
-
 }  // namespace
 
 Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
@@ -52,7 +42,7 @@ Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
     const fine::FineVoxelMap& map = map_of(fw_, g_, cells[i]);
     std::vector<std::uint8_t> reach;
     if (i == k) {
-      reach = reach_set(map, {}, true, m_.uav);
+      reach = fine::can_reach_goal(map, {}, true);
     } else {
       const Move face = move_between(cells[i], cells[i + 1]);
       for (const fine::Entrance& e : fine::entrances(map, map_of(fw_, g_, cells[i + 1]), face)) {
@@ -65,7 +55,7 @@ Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
                      geometry::to_string(cells[i + 1]) + " connects to the rest of the route";
         return out;
       }
-      reach = reach_set(map, exits[i], false, m_.uav);
+      reach = fine::can_reach_goal(map, exits[i], false);
     }
     if (recharge[i]) {
       for (const Voxel& v : fw_.fields[geometry::macro_index(g_, cells[i])].pad_free) {
@@ -78,7 +68,7 @@ Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
                      " does not connect to the way on";
         return out;
       }
-      reach = reach_set(map, valid_pad[i], false, m_.uav);
+      reach = fine::can_reach_goal(map, valid_pad[i], false);
     }
     valid_entry[i] = std::move(reach);
     if (i == k && voxels_where(g_, valid_entry[i]).empty()) {
