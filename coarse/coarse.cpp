@@ -21,7 +21,7 @@ CoarseResult plan_coarse(const MacroMap& map, const CoarseParams& params) {
   CoarseResult res;
   switch (params.method) {
     case Method::paper: {
-      if (params.start_cell || params.start_battery < 1.0) {
+      if (params.start) {
         throw std::invalid_argument(
             "coarse::plan_coarse: the paper learner starts at the map's start with a full battery");
       }
@@ -35,10 +35,7 @@ CoarseResult plan_coarse(const MacroMap& map, const CoarseParams& params) {
     }
     case Method::energy: {
       EnergyParams ep = params.energy;
-      if (params.start_cell || params.start_battery < 1.0) {
-        ep.model.start_cell = params.start_cell;
-        ep.model.start_battery = params.start_battery;
-      }
+      if (params.start) ep.model.start = params.start;
       EnergyResult r = plan_energy(map, ep);
       res.route = std::move(r.route);
       res.policy = std::move(r.policy);
@@ -49,10 +46,7 @@ CoarseResult plan_coarse(const MacroMap& map, const CoarseParams& params) {
       break;
     }
     case Method::exact: {
-      res.route =
-          params.start_cell || params.start_battery < 1.0
-              ? solve_exact_from(map, params.start_cell.value_or(map.start()), params.start_battery)
-              : solve_exact(map);
+      res.route = params.start ? solve_exact_from(map, *params.start) : solve_exact(map);
       if (params.exact_policy) res.policy = exact_policy(map);
       break;
     }

@@ -24,12 +24,11 @@ struct CoarseParams {
   /// Compute exact_policy (one solve per cell) for the exact method. The lead may switch it off
   /// on very large maps; policy is then empty.
   bool exact_policy{true};
-  /// Re-planning from a mid-flight state (planner/replan.hpp): plan from this cell, leaving it
-  /// with `start_battery`, instead of from the map's start with a full battery. Supported by the
-  /// energy learner (copied into energy.model) and the exact solver (solve_exact_from); the paper
-  /// learner always starts at the map's start (std::invalid_argument when it is set).
-  std::optional<Cell> start_cell{};
-  double start_battery{1.0};
+  /// Re-planning from a mid-flight state (planner/replan.hpp) instead of from the map's start
+  /// with a full battery. Supported by the energy learner (copied into energy.model.start) and
+  /// the exact solver (solve_exact_from); the paper learner always starts at the map's start
+  /// (std::invalid_argument when it is set).
+  std::optional<StartState> start{};
 };
 
 struct CoarseResult {

@@ -60,10 +60,12 @@ bool connected(const MacroMap& map, Cell from) {
 }  // namespace
 
 Route solve_exact(const MacroMap& map, ExactStats* stats) {
-  return solve_exact_from(map, map.start(), 1.0, stats);
+  return solve_exact_from(map, {map.start(), 1.0}, stats);
 }
 
-Route solve_exact_from(const MacroMap& map, Cell from, double battery, ExactStats* stats) {
+Route solve_exact_from(const MacroMap& map, StartState start, ExactStats* stats) {
+  const Cell from = start.cell;
+  const double battery = start.battery;
   if (!map.contains(from))
     throw std::invalid_argument("coarse::solve_exact_from: " + to_string(from) +
                                 " is outside the grid");
@@ -196,7 +198,7 @@ std::vector<std::string> exact_policy(const MacroMap& map) {
     } else if (map.is_no_fly(c)) {
       ch = 'X';
     } else {
-      const Route r = solve_exact_from(map, c, 1.0);
+      const Route r = solve_exact_from(map, {c, 1.0});
       if (r.feasible && r.steps.size() >= 2) {
         for (Move m : kAllMoves) {
           if (neighbour(c, m) == r.steps[1].cell) ch = to_letter(m);

@@ -21,24 +21,24 @@ struct ExactStats {
   std::int64_t labels_settled{0};
 };
 
-/// Minimum-time route from `from` (battery `battery` on leaving it; the start is full, eq. 5) to
-/// the destination. No-fly cells and closed moves are never used. A label (time, battery) is
-/// settled at a cell only if its battery exceeds every earlier-settled label's there (earlier =
-/// not slower), which is exact Pareto dominance for this problem. At a power station: with
-/// recharge_s = 0 the battery is refilled on arrival; with recharge_s > 0 both "recharge" (+
+/// Minimum-time route from `from.cell` (battery `from.battery` on leaving it; the map's start is
+/// full, eq. 5) to the destination. No-fly cells and closed moves are never used. A label (time,
+/// battery) is settled at a cell only if its battery exceeds every earlier-settled label's there
+/// (earlier = not slower), which is exact Pareto dominance for this problem. At a power station:
+/// with recharge_s = 0 the battery is refilled on arrival; with recharge_s > 0 both "recharge" (+
 /// recharge_s, battery 1) and "fly on" are labels. Unreachable is a Route with feasible = false
 /// and a reason:
 ///  - "destination walled off by no-fly cells / closed moves" when even an infinite battery
 ///    cannot reach it;
 ///  - "a gap between power stations exceeds the battery range" otherwise.
-/// Throws std::invalid_argument when `from` is outside the grid or battery ∉ [0, 1].
+/// Throws std::invalid_argument when the cell is outside the grid or the battery ∉ [0, 1].
 Route solve_exact(const MacroMap& map, ExactStats* stats = nullptr);
-Route solve_exact_from(const MacroMap& map, Cell from, double battery, ExactStats* stats = nullptr);
+Route solve_exact_from(const MacroMap& map, StartState from, ExactStats* stats = nullptr);
 
 /// Per cell: can the destination be reached from there starting with a full battery (battery
 /// feasible, no no-fly, open moves)? No-fly cells are false; the destination is true. One
 /// backward label-correcting search over "energy still needed", so O(cells·log) — used by the
-/// sweep for every free cell at once. Agrees with solve_exact_from(map, c, 1.0).feasible
+/// sweep for every free cell at once. Agrees with solve_exact_from(map, {c, 1.0}).feasible
 /// (tested).
 std::vector<std::uint8_t> reachable_from_full(const MacroMap& map);
 

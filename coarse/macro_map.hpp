@@ -35,6 +35,13 @@ struct Cell {
 /// "[r, c]" — for messages that reproduce the case.
 std::string to_string(Cell c);
 
+/// A mid-flight state to plan from (re-planning, planner/replan.hpp) instead of the map's start
+/// with a full battery (paper eq. 5): the cell the UAV is in and its battery on leaving it.
+struct StartState {
+  Cell cell;
+  double battery{1.0};  ///< full batteries, in [0, 1]
+};
+
 /// The paper's four moves; the numeric values are the action indices of every coarse model and
 /// match the order of geometry::Move (U = row−1, D = row+1, L = col−1, R = col+1).
 enum class Move : std::uint8_t { U = 0, D = 1, L = 2, R = 3 };

@@ -195,19 +195,20 @@ EnergyMdp::EnergyMdp(const MacroMap& map, const EnergyModelParams& params)
   if (params.init == EnergyInit::heuristic) heuristic_s_ = time_to_destination_s(map);
   need_ = detail::battery_need(map, static_cast<double>(levels_),
                                [&](Cell c, Move m) { return static_cast<double>(quanta(c, m)); });
-  const Cell from = params.start_cell.value_or(map.start());
+  const Cell from = params.start ? params.start->cell : map.start();
+  const double start_battery = params.start ? params.start->battery : 1.0;
   if (!map.contains(from)) {
     throw std::invalid_argument("coarse::EnergyMdp: start cell " + to_string(from) +
                                 " is outside the grid");
   }
-  if (!(params.start_battery >= 0.0 && params.start_battery <= 1.0)) {
-    throw std::invalid_argument("coarse::EnergyMdp: start_battery must be in [0, 1]");
+  if (!(start_battery >= 0.0 && start_battery <= 1.0)) {
+    throw std::invalid_argument("coarse::EnergyMdp: the start battery must be in [0, 1]");
   }
   int b0 = levels_;
   const bool refill = map.recharge_s() == 0.0 && map.is_power_station(from);
-  if (params.start_battery < 1.0 && !refill) {
+  if (start_battery < 1.0 && !refill) {
     // Quanta above min_battery, rounded down (the same 1e-10 slack as the usable range).
-    const double q = (params.start_battery - map.min_battery()) / quantum_;
+    const double q = (start_battery - map.min_battery()) / quantum_;
     b0 = q < 0.0 ? 0 : static_cast<int>(std::min<double>(levels_, std::floor(q + 1e-10)));
   }
   start_ = state(from, b0);

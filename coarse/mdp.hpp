@@ -127,11 +127,10 @@ struct EnergyModelParams {
   double empty_penalty_s{0.0};
   EnergyInit init{EnergyInit::heuristic};
   /// Where episodes start (re-planning, planner/replan.hpp): a cell other than the map's start,
-  /// with `start_battery` on leaving it. Empty = the map's start, full (paper eq. 5). The start
+  /// with its battery on leaving it. Empty = the map's start, full (paper eq. 5). The start
   /// battery is rounded DOWN to quanta above min_battery (conservative); at a power station with
   /// recharge_s = 0 the battery is full (the free recharge happens on the spot).
-  std::optional<Cell> start_cell{};
-  double start_battery{1.0};  ///< full batteries, in [0, 1]
+  std::optional<StartState> start{};
 };
 
 /// The energy-aware model: state = (cell, battery quanta). Actions 0–3 = U D L R; action 4 =
@@ -143,8 +142,8 @@ class EnergyMdp final : public Model {
  public:
   static constexpr int kRecharge = 4;
   /// Throws std::invalid_argument when quantum < 0 or not finite, it gives more than 2^20
-  /// battery levels, cells × levels exceeds 2^27 states, start_cell lies outside the grid or
-  /// start_battery ∉ [0, 1]. (B = 0 is allowed: every move
+  /// battery levels, cells × levels exceeds 2^27 states, the start cell lies outside the grid or
+  /// the start battery ∉ [0, 1]. (B = 0 is allowed: every move
   /// crashes.) Keeps a pointer to `map`: the map must outlive the model.
   explicit EnergyMdp(const MacroMap& map, const EnergyModelParams& params = {});
   int num_states() const override { return map_->num_cells() * (levels_ + 1); }

@@ -339,12 +339,12 @@ EnergyResult plan_energy(const MacroMap& map, const EnergyParams& params) {
     cells.push_back(c);
     recharge.push_back(false);
   }
-  if (params.model.start_cell || params.model.start_battery < 1.0) {
+  if (params.model.start) {
     // Re-planning from a mid-flight state: the model's start battery (in quanta) was rounded
     // down, the accounting uses the real one.
     res.route = map.recharge_s() > 0.0
-                    ? simulate_route_from(map, cells, params.model.start_battery, recharge)
-                    : simulate_route_from(map, cells, params.model.start_battery);
+                    ? simulate_route_from(map, cells, params.model.start->battery, recharge)
+                    : simulate_route_from(map, cells, params.model.start->battery);
   } else {
     res.route =
         map.recharge_s() > 0.0 ? simulate_route(map, cells, recharge) : simulate_route(map, cells);

@@ -87,10 +87,7 @@ PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& opt)
     coarse::CoarseParams p = coarse_params(m, opt.coarse_method, opt.seed);
     p.energy.model.quantum = opt.coarse_energy_quantum;
     p.energy.warm_q = warm;
-    if (air) {
-      p.start_cell = to_coarse(cur);
-      p.start_battery = opt.airborne->battery;
-    }
+    if (air) p.start = coarse::StartState{to_coarse(cur), opt.airborne->battery};
     return p;
   };
   // A learner's "no route" says little about why: ask the exact solver on the same map, so that

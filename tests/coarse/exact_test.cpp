@@ -73,8 +73,8 @@ TEST(Exact, UnreachableReasons) {
   MacroMap map = parse_ascii_map("S.D\n");
   map.set_open({0, 1}, Move::R, false);
   EXPECT_THAT(solve_exact(map).reason, HasSubstr("walled off"));
-  EXPECT_THROW((void)solve_exact_from(map, {5, 5}, 1.0), std::invalid_argument);
-  EXPECT_THROW((void)solve_exact_from(map, {0, 0}, 1.5), std::invalid_argument);
+  EXPECT_THROW((void)solve_exact_from(map, {{5, 5}, 1.0}), std::invalid_argument);
+  EXPECT_THROW((void)solve_exact_from(map, {{0, 0}, 1.5}), std::invalid_argument);
 }
 
 TEST(Exact, RealValuedEnergies) {
@@ -166,7 +166,7 @@ TEST(Exact, ReachableFromFullAgreesWithPerCellSolves) {
         EXPECT_EQ(reach[static_cast<std::size_t>(i)], 0);
         continue;
       }
-      EXPECT_EQ(reach[static_cast<std::size_t>(i)] != 0, solve_exact_from(map, c, 1.0).feasible)
+      EXPECT_EQ(reach[static_cast<std::size_t>(i)] != 0, solve_exact_from(map, {c, 1.0}).feasible)
           << "seed " << seed << " cell " << to_string(c);
     }
   }

@@ -35,11 +35,10 @@ TEST(ReplanCoarse, EnergyFromAMidFlightStateMatchesTheExactSolver) {
                                                               {{2, 7}, 0.35}, {{1, 0}, 0.25},
                                                               {{1, 5}, 0.05}, {{2, 9}, 0.05}};
   for (const auto& [cell, battery] : cases) {
-    const coarse::Route ex = coarse::solve_exact_from(map, cell, battery);
+    const coarse::Route ex = coarse::solve_exact_from(map, {cell, battery});
     coarse::CoarseParams p;
     p.method = coarse::Method::energy;
-    p.start_cell = cell;
-    p.start_battery = battery;
+    p.start = coarse::StartState{cell, battery};
     const coarse::CoarseResult en = coarse::plan_coarse(map, p);
     SCOPED_TRACE(coarse::to_string(cell) + " battery " + std::to_string(battery));
     ASSERT_EQ(en.route.feasible, ex.feasible) << en.route.reason << " / " << ex.reason;
@@ -51,8 +50,8 @@ TEST(ReplanCoarse, EnergyFromAMidFlightStateMatchesTheExactSolver) {
   }
   // [1, 0] with 0.25 reaches the start's pad (a power station) in one move: feasible; [2, 9]
   // with 0.05 cannot pay for a single move (0.1) toward the destination 3 moves away.
-  EXPECT_TRUE(coarse::solve_exact_from(map, {1, 0}, 0.25).feasible);
-  EXPECT_FALSE(coarse::solve_exact_from(map, {2, 9}, 0.05).feasible);
+  EXPECT_TRUE(coarse::solve_exact_from(map, {{1, 0}, 0.25}).feasible);
+  EXPECT_FALSE(coarse::solve_exact_from(map, {{2, 9}, 0.05}).feasible);
 }
 
 TEST(ReplanCoarse, WarmStartFromItsOwnTableNeedsOneEpisodeAndKeepsTheRoute) {
@@ -99,7 +98,7 @@ TEST(ReplanCoarse, WarmStartFromItsOwnTableNeedsOneEpisodeAndKeepsTheRoute) {
 TEST(ReplanCoarse, PaperLearnerRefusesAMidFlightStart) {
   coarse::CoarseParams p;
   p.method = coarse::Method::paper;
-  p.start_cell = coarse::Cell{1, 2};
+  p.start = coarse::StartState{{1, 2}, 1.0};
   EXPECT_THROW(coarse::plan_coarse(forced_recharge_map(), p), std::invalid_argument);
 }
 
