@@ -8,12 +8,6 @@ using geometry::GridSpec;
 using geometry::MacroCell;
 using geometry::Move;
 
-coarse::Cell to_coarse(const MacroCell& c) { return {c.row, c.col}; }
-MacroCell to_geometry(const coarse::Cell& c) { return {c.row, c.col}; }
-Move to_geometry(coarse::Move m) { return static_cast<Move>(static_cast<int>(m)); }
-coarse::Move to_coarse(Move m) { return static_cast<coarse::Move>(static_cast<int>(m)); }
-
-// The move that leads from a to its 4-neighbour b.
 Move move_between(const MacroCell& a, const MacroCell& b) {
   if (b.row == a.row - 1) return Move::U;
   if (b.row == a.row + 1) return Move::D;
@@ -21,18 +15,55 @@ Move move_between(const MacroCell& a, const MacroCell& b) {
   return Move::R;
 }
 
+coarse::Method to_coarse(mission::CoarseMethod m) {
+  switch (m) {
+    case mission::CoarseMethod::paper:
+      return coarse::Method::paper;
+    case mission::CoarseMethod::energy:
+      return coarse::Method::energy;
+    case mission::CoarseMethod::exact:
+      return coarse::Method::exact;
+  }
+  return coarse::Method::energy;
+}
+
+coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMethod method,
+                                   std::uint64_t seed) {
+  coarse::CoarseParams p;
+  p.method = to_coarse(method);
+  p.paper.rewards = {m.coarse.rewards.power_station, m.coarse.rewards.regular,
+                     m.coarse.rewards.destination, m.coarse.rewards.no_fly};
+  p.paper.learning.episodes = m.coarse.episodes;
+  p.paper.learning.gamma = m.coarse.gamma;
+  p.paper.learning.alpha = m.coarse.alpha;
+  p.paper.learning.seed = seed;
+  p.energy.learning.seed = seed;
+  return p;
+}
+
+RouteCells route_cells(const coarse::Route& route) {
+  RouteCells out;
+  for (const coarse::RouteStep& s : route.steps) {
+    out.cells.push_back(to_geometry(s.cell));
+    out.recharge.push_back(s.recharge);
+  }
+  if (!out.recharge.empty()) out.recharge.back() = false;
+  return out;
+}
+
 void fill_route(plan::Plan& p, const coarse::CoarseResult& cr) {
   p.route.clear();
   for (const auto& s : cr.route.steps) {
     p.route.push_back({to_geometry(s.cell), s.battery, s.recharge});
   }
-  // The mission ends with the landing at the destination: no recharge is planned there even when
-  // it is a power station.
   if (!p.route.empty()) p.route.back().recharge = false;
   p.policy = cr.policy;
 }
 
-// Macro cells whose voxel centres are uncovered at every altitude (issue #3 §1).
+bool endpoint(const mission::Mission& m, const MacroCell& c) {
+  return c == m.start || c == m.destination;
+}
+
 std::vector<std::uint8_t> uncovered_cells(const mission::Mission& m) {
   std::vector<std::uint8_t> out(m.grid.macro_count(), 0);
   if (m.base_stations.empty()) return out;
@@ -55,41 +86,12 @@ coarse::MacroMap mission_kinds_map(const mission::Mission& m) {
                        coarse::UniformCosts{g.cell_m, m.uav.speed_mps, m.uav.endurance_s});
   map.set_endpoints(to_coarse(m.start), to_coarse(m.destination));
   for (const MacroCell& c : m.power_stations) {
-    if (c != m.destination && c != m.start)
-      map.set_kind(to_coarse(c), coarse::CellKind::power_station);
+    if (!endpoint(m, c)) map.set_kind(to_coarse(c), coarse::CellKind::power_station);
   }
   for (const MacroCell& c : m.no_fly_cells) map.set_kind(to_coarse(c), coarse::CellKind::no_fly);
   map.set_recharge_s(m.uav.recharge_s);
   map.set_min_battery(m.uav.min_battery);
   return map;
-}
-
-bool endpoint(const mission::Mission& m, const MacroCell& c) {
-  return c == m.start || c == m.destination;
-}
-
-coarse::CoarseParams coarse_params(const mission::Mission& m, mission::CoarseMethod method,
-                                   std::uint64_t seed) {
-  coarse::CoarseParams p;
-  switch (method) {
-    case mission::CoarseMethod::paper:
-      p.method = coarse::Method::paper;
-      break;
-    case mission::CoarseMethod::energy:
-      p.method = coarse::Method::energy;
-      break;
-    case mission::CoarseMethod::exact:
-      p.method = coarse::Method::exact;
-      break;
-  }
-  p.paper.rewards = {m.coarse.rewards.power_station, m.coarse.rewards.regular,
-                     m.coarse.rewards.destination, m.coarse.rewards.no_fly};
-  p.paper.learning.episodes = m.coarse.episodes;
-  p.paper.learning.gamma = m.coarse.gamma;
-  p.paper.learning.alpha = m.coarse.alpha;
-  p.paper.learning.seed = seed;
-  p.energy.learning.seed = seed;
-  return p;
 }
 
 coarse::MacroMap coarse_only_map(const mission::Mission& m, std::vector<std::string>* notes) {

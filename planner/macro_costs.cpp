@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <span>
+#include <sstream>
+#include <utility>
 
 #include "mission/uav_model.hpp"
+#include "planner/coarse_adapter.hpp"
+#include "planner/detail/parallel.hpp"
 
 namespace uavplan::planner {
 
@@ -15,11 +19,80 @@ using geometry::Move;
 using geometry::Voxel;
 
 namespace {
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The coarse map needs positive move times; a move priced at no time (never in practice: every
+/// move crosses a face) gets this instead.
+constexpr double kMinMoveTimeS = 1e-9;
+
+// Cells without a hub become no-fly, power stations without a free pad voxel regular.
+void mark_unusable_cells(const FineWorld& fw, const mission::Mission& m, coarse::MacroMap& map,
+                         std::vector<std::string>& notes) {
+  const GridSpec& g = fw.grid;
+  std::string uncovered_list;  // cells blocked by coverage alone: one note, not one per cell
+  int uncovered_count = 0;
+  for (std::size_t i = 0; i < fw.maps.size(); ++i) {
+    const MacroCell c = geometry::macro_from_index(g, i);
+    const coarse::Cell cc = to_coarse(c);
+    if (m.is_no_fly_cell(c)) continue;
+    const bool air_cell = fw.air && c == fw.air->cell;
+    if (fw.fields[i].hub.empty() && !endpoint(m, c) && !air_cell) {
+      map.set_kind(cc, coarse::CellKind::no_fly);
+      const bool coverage_only = std::all_of(fw.maps[i].reasons.begin(), fw.maps[i].reasons.end(),
+                                             [](std::uint8_t r) { return r == fine::kUncovered; });
+      if (coverage_only) {
+        ++uncovered_count;
+        if (!uncovered_list.empty()) uncovered_list += ' ';
+        uncovered_list += geometry::to_string(c);
+      } else {
+        notes.push_back("cell " + geometry::to_string(c) +
+                        " is impassable: " + fine::summary(fw.maps[i]));
+      }
+      continue;
+    }
+    if (map.is_power_station(cc) && c != m.start && fw.fields[i].pad_free.empty()) {
+      map.set_kind(cc, coarse::CellKind::regular);
+      notes.push_back("power station " + geometry::to_string(c) +
+                      " is unusable: every voxel over its pad is no-fly");
+    }
+  }
+  if (uncovered_count > 0) {
+    notes.insert(
+        notes.begin(),
+        std::to_string(uncovered_count) +
+            " cells are no-fly for the coarse level: no voxel is covered: " + uncovered_list);
+  }
+}
+
+// The least hub → face → neighbour's hub energy of the move c → n across `face`, with its time;
+// +inf energy when no entrance connects the two hubs.
+std::pair<double, double> macro_move_cost(const FineWorld& fw, const mission::UavParams& uav,
+                                          const MacroCell& c, Move face) {
+  const GridSpec& g = fw.grid;
+  const MacroCell n = geometry::neighbour(c, face);
+  const CellFields& fc = fw.fields_of(c);
+  const CellFields& fn = fw.fields_of(n);
+  const bool air_cell = fw.air && c == fw.air->cell;
+  const bool from_ok = air_cell ? !fc.from_hub.empty() : !fc.hub.empty();
+  double best_e = kInf, best_t = kInf;
+  if (!from_ok || fn.hub.empty()) return {best_e, best_t};
+  const Move back = fine::opposite(face);  // the neighbour's face we arrive through
+  for (const fine::Entrance& e : fine::entrances(fw.map(c), fw.map(n), face)) {
+    const Eigen::Vector3d a = geometry::voxel_center_W(g, c, e.from);
+    const Eigen::Vector3d b = geometry::voxel_center_W(g, n, e.to);
+    const double en = fc.from_hub.energy_at(g, face, e.from) + mission::segment_energy(uav, a, b) +
+                      fn.to_hub.energy_at(g, back, e.to);
+    if (en < best_e) {
+      best_e = en;
+      best_t = fc.from_hub.time_at(g, face, e.from) + mission::segment_time_s(uav, a, b) +
+               fn.to_hub.time_at(g, back, e.to);
+    }
+  }
+  return {best_e, best_t};
+}
+
 }  // namespace
 
-// The hub of a macro cell: its free pad-column voxels (the paper's cell centre); where the whole
-// pad column is blocked, the free voxels horizontally nearest to the centre.
 std::vector<Voxel> hub_voxels(const fine::FineVoxelMap& map) {
   std::vector<Voxel> hub;
   for (const Voxel& v : fine::pad_column(map.grid)) {
@@ -60,10 +133,8 @@ FaceField on_faces(const fine::EnergyField& f, const GridSpec& g) {
   return out;
 }
 
-// `air`: re-planning mid-air — whether the UAV flies (no take-off anywhere) and, for its current
-// cell, the entry voxel seed (energy and time of the straight segment from its position).
 CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m, bool airborne,
-                          const std::optional<fine::FieldSeed>& air_entry) {
+                          const std::optional<AirEntry>& air_entry) {
   CellFields cf;
   cf.hub = hub_voxels(map);
   for (const Voxel& v : fine::pad_column(map.grid)) {
@@ -72,11 +143,12 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
   const GridSpec& g = map.grid;
   if (air_entry) {
     // The current cell's outgoing costs start where the UAV joins the voxel grid.
-    const Voxel e = geometry::voxel_from_index(g, air_entry->state);
+    const Voxel e = air_entry->voxel;
     const fine::FineQuery qa{.start = {e}, .takeoff = false, .goal = {e}, .land = false};
     const fine::FineMdp mdp(map, qa, m.uav);
-    cf.from_hub = on_faces(
-        fine::energy_field(mdp, std::span(&*air_entry, 1), fine::FieldDirection::forward), g);
+    const fine::FieldSeed seed{geometry::voxel_index(g, e), air_entry->energy, air_entry->time_s};
+    cf.from_hub =
+        on_faces(fine::energy_field(mdp, std::span(&seed, 1), fine::FieldDirection::forward), g);
   }
   if (cf.hub.empty()) return cf;
   const bool is_start = !airborne && map.cell == m.start, is_dest = map.cell == m.destination;
@@ -115,8 +187,87 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
   return cf;
 }
 
-const fine::FineVoxelMap& map_of(const FineWorld& fw, const GridSpec& g, const MacroCell& c) {
-  return fw.maps[geometry::macro_index(g, c)];
+void compute_hub_fields(FineWorld& fw, const mission::Mission& m, unsigned threads) {
+  fw.fields.assign(fw.maps.size(), CellFields{});
+  const bool airborne = fw.air.has_value();
+  detail::parallel_for(fw.maps.size(), threads, [&](std::size_t i) {
+    const bool here = airborne && fw.maps[i].cell == fw.air->cell;
+    fw.fields[i] = compute_fields(fw.maps[i], m, airborne, here ? fw.air : std::nullopt);
+  });
+}
+
+std::optional<AirEntry> find_air_entry(const fine::FineVoxelMap& cell_map,
+                                       const fine::FreeSpace& space, const AirborneStart& air,
+                                       const mission::UavParams& uav) {
+  const GridSpec& g = cell_map.grid;
+  const MacroCell cell = cell_map.cell;
+  const Eigen::Vector3d& p = air.position_m;
+  std::vector<std::pair<double, std::size_t>> cand;  // (distance, voxel index), nearest first
+  for (std::size_t v = 0; v < cell_map.voxel_count(); ++v) {
+    if (cell_map.reasons[v] != 0) continue;
+    const Eigen::Vector3d c = geometry::voxel_center_W(g, cell, geometry::voxel_from_index(g, v));
+    cand.push_back({(c - p).norm(), v});
+  }
+  std::sort(cand.begin(), cand.end());
+  for (std::size_t k = 0; k < cand.size() && k < kAirEntryCandidates; ++k) {
+    const Voxel v = geometry::voxel_from_index(g, cand[k].second);
+    const Eigen::Vector3d c = geometry::voxel_center_W(g, cell, v);
+    if (space.segment_free(p, c)) {
+      return AirEntry{cell, v, p, mission::segment_energy(uav, p, c),
+                      mission::segment_time_s(uav, p, c)};
+    }
+  }
+  return std::nullopt;
+}
+
+std::string no_air_entry_reason(const fine::FreeSpace& space, const AirborneStart& air,
+                                const MacroCell& cell) {
+  const Eigen::Vector3d& p = air.position_m;
+  std::ostringstream why;
+  why << "at t = " << air.t_s << " s the UAV at (" << p.x() << ", " << p.y() << ", " << p.z()
+      << ") m in cell " << geometry::to_string(cell)
+      << " reaches no free voxel of its cell in a straight free segment";
+  if (const std::uint8_t r = space.point_reasons(p); r != 0) {
+    why << " (its position is no longer free: reasons 0x" << std::hex << int{r} << std::dec << ")";
+  }
+  return why.str();
+}
+
+std::optional<std::string> pad_failure(const FineWorld& fw, const mission::Mission& m) {
+  const CellFields& start_f = fw.fields_of(m.start);
+  const CellFields& dest_f = fw.fields_of(m.destination);
+  if (!fw.air && (start_f.hub.empty() || !start_f.takeoff_ok)) {
+    return "no take-off is possible at the start pad " + geometry::to_string(m.start) +
+           " (blocked or uncovered from the ground to the first altitude)";
+  }
+  if (dest_f.hub.empty() || !dest_f.landing_ok) {
+    return "no landing is possible at the destination pad " + geometry::to_string(m.destination) +
+           " (blocked or uncovered from the first altitude to the ground)";
+  }
+  return std::nullopt;
+}
+
+coarse::MacroMap derive_macro_map(const FineWorld& fw, const mission::Mission& m,
+                                  std::vector<std::string>* notes) {
+  coarse::MacroMap map = mission_kinds_map(m);
+  std::vector<std::string> cell_notes;
+  mark_unusable_cells(fw, m, map, cell_notes);
+  if (notes) notes->insert(notes->end(), cell_notes.begin(), cell_notes.end());
+  const GridSpec& g = fw.grid;
+  for (std::size_t i = 0; i < fw.maps.size(); ++i) {
+    const MacroCell c = geometry::macro_from_index(g, i);
+    for (coarse::Move cm : coarse::kAllMoves) {
+      if (!geometry::contains(g, geometry::neighbour(c, to_geometry(cm)))) continue;
+      const auto [energy, time_s] = macro_move_cost(fw, m.uav, c, to_geometry(cm));
+      if (std::isfinite(energy)) {
+        map.set_energy(to_coarse(c), cm, energy);
+        map.set_time_s(to_coarse(c), cm, std::max(time_s, kMinMoveTimeS));
+      } else {
+        map.set_open(to_coarse(c), cm, false);
+      }
+    }
+  }
+  return map;
 }
 
 }  // namespace uavplan::planner

@@ -1,39 +1,48 @@
-// planner/macro_costs — the coarse level's costs from the fine level (the paper's centre-to-centre
-// macro move, §II, priced by fine shortest paths): per macro cell its hub and the least fine energy
-// from the hub to every face voxel and from every face voxel to the hub; a macro move costs
-// hub → face → neighbour's hub, as HPA*'s entrances abstract a grid.
-// Units: energy in full batteries, time in seconds, metres.
+// planner/macro_costs — the coarse map derived from the fine one, as HPA* abstracts a grid by
+// the entrances between its clusters: a macro move c → n is open when some entrance of the shared
+// face (fine/voxel_map.hpp: both voxels free, the crossing segment free) connects c's hub to n's,
+// and it costs the least fine energy hub → face → neighbour's hub, with the time along it (the
+// paper's centre-to-centre macro move, §II, priced by the fine level). A cell's hub is its free
+// pad column (the paper's cell centre); the start cell's costs begin with the take-off, the
+// destination's end with the landing, and a mid-air start's cell begins where the UAV joins the
+// voxel grid.
+// Units: energy in full batteries, time in seconds, metres, world frame.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
-#include "fine/fine_mdp.hpp"
+#include "coarse/macro_map.hpp"
 #include "fine/fine_planner.hpp"
+#include "fine/free_space.hpp"
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission.hpp"
+#include "planner/planner.hpp"
 
 namespace uavplan::planner {
 
-// ---------------------------------------------------------------------------------------------
-// Hub fields: least fine energy from a cell's hub to every voxel (forward) and from every voxel
-// to the hub (backward), with the time along the least-energy path. A macro move's coarse cost
-// is hub → face → neighbour's hub: the paper's centre-to-centre macro move (§II), priced by the
-// fine level.
+/// Where a UAV already in the air (PlannerOptions::airborne) joins the voxel grid of its macro
+/// cell: a free voxel that a straight free segment from its position reaches, and what that
+/// segment costs.
+struct AirEntry {
+  geometry::MacroCell cell;
+  geometry::Voxel voxel;
+  Eigen::Vector3d position_m;  ///< the UAV's position (world frame)
+  double energy{0.0};          ///< of the segment, full batteries
+  double time_s{0.0};
+};
 
-// The hub of a macro cell: its free pad-column voxels (the paper's cell centre); where the whole
-// pad column is blocked, the free voxels horizontally nearest to the centre.
-std::vector<geometry::Voxel> hub_voxels(const fine::FineVoxelMap& map);
-
-// A field's values on the four faces of the cell only: a macro move prices hub → face →
-// neighbour's hub, so nothing else is ever read, and keeping whole fields for every cell would
-// cost 64 KB a cell (640 MB on a 100 × 100 grid). Slot of a face voxel: level · face length +
-// the coordinate along the face.
+/// A field's values on the four faces of a cell only: a macro move prices hub → face →
+/// neighbour's hub, so nothing else is ever read, and keeping whole fields for every cell would
+/// cost 64 KB a cell (640 MB on a 100 × 100 grid). Slot of a face voxel: level · face length +
+/// the coordinate along the face. Empty when the field was not computed.
 struct FaceField {
-  std::array<std::vector<double>, 4> energy, time_s;  // indexed by int(Move) U D L R
+  std::array<std::vector<double>, 4> energy, time_s;  ///< indexed by int(Move) U D L R
   bool empty() const { return energy[0].empty(); }
   static std::size_t slot(const geometry::GridSpec& g, geometry::Move face,
                           const geometry::Voxel& v) {
@@ -50,29 +59,69 @@ struct FaceField {
   }
 };
 
+/// The field's values on the faces of the cell.
 FaceField on_faces(const fine::EnergyField& f, const geometry::GridSpec& g);
 
+/// What the fine level knows about one macro cell.
 struct CellFields {
   std::vector<geometry::Voxel> hub;
-  std::vector<geometry::Voxel> pad_free;  // free pad-column voxels (where a recharge can happen)
-  FaceField from_hub;                     // start cell: from the take-off instead
-  FaceField to_hub;                       // destination: to the landing instead
-  bool takeoff_ok{true};                  // start only
-  bool landing_ok{true};                  // destination only
+  std::vector<geometry::Voxel> pad_free;  ///< free pad-column voxels (where a recharge can happen)
+  FaceField from_hub;     ///< start cell: from the take-off; mid-air cell: from the entry voxel
+  FaceField to_hub;       ///< destination: to the landing instead
+  bool takeoff_ok{true};  ///< start only: some pad's ground link is free
+  bool landing_ok{true};  ///< destination only
 };
 
-// `air`: re-planning mid-air — whether the UAV flies (no take-off anywhere) and, for its current
-// cell, the entry voxel seed (energy and time of the straight segment from its position).
-CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m, bool airborne,
-                          const std::optional<fine::FieldSeed>& air_entry);
-
-// What the fine level knows about the whole grid, computed once per plan.
+/// What the fine level knows about the whole grid, computed once per plan.
 struct FineWorld {
-  std::vector<fine::FineVoxelMap> maps;  // macro_index order
-  std::vector<CellFields> fields;
+  geometry::GridSpec grid;
+  std::vector<fine::FineVoxelMap> maps;  ///< macro_index order
+  std::vector<CellFields> fields;        ///< macro_index order (compute_hub_fields)
+  std::optional<AirEntry> air;           ///< a mid-air start's entry (find_air_entry)
+
+  const fine::FineVoxelMap& map(const geometry::MacroCell& c) const {
+    return maps[geometry::macro_index(grid, c)];
+  }
+  const CellFields& fields_of(const geometry::MacroCell& c) const {
+    return fields[geometry::macro_index(grid, c)];
+  }
 };
 
-const fine::FineVoxelMap& map_of(const FineWorld& fw, const geometry::GridSpec& g,
-                                 const geometry::MacroCell& c);
+/// The hub of a macro cell: its free pad-column voxels (the paper's cell centre); where the whole
+/// pad column is blocked, the free voxels horizontally nearest to the centre. Empty when no voxel
+/// of the cell is free.
+std::vector<geometry::Voxel> hub_voxels(const fine::FineVoxelMap& map);
+
+/// The hub fields of one cell. `airborne`: the UAV flies already (no take-off anywhere);
+/// `air_entry`: the entry when this is the mid-air start's cell.
+CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission& m, bool airborne,
+                          const std::optional<AirEntry>& air_entry);
+
+/// The hub fields of every cell of `fw.maps` into `fw.fields`, with fw.air's entry, on `threads`
+/// worker threads (0 = hardware concurrency; the result does not depend on it).
+void compute_hub_fields(FineWorld& fw, const mission::Mission& m, unsigned threads);
+
+/// The entry of a mid-air start into `cell_map` (its macro cell's voxel map): the nearest free
+/// voxel centre (among the kAirEntryCandidates nearest) that a straight segment free by `space`
+/// reaches (sampled like every other segment), priced by `uav`. std::nullopt when there is none;
+/// no_air_entry_reason() then says why.
+inline constexpr std::size_t kAirEntryCandidates = 64;  ///< bounds the segment checks
+std::optional<AirEntry> find_air_entry(const fine::FineVoxelMap& cell_map,
+                                       const fine::FreeSpace& space, const AirborneStart& air,
+                                       const mission::UavParams& uav);
+std::string no_air_entry_reason(const fine::FreeSpace& space, const AirborneStart& air,
+                                const geometry::MacroCell& cell);
+
+/// Why no plan can begin or end: no take-off at the start pad (unless the UAV is in the air) or
+/// no landing at the destination pad; std::nullopt when both are possible.
+std::optional<std::string> pad_failure(const FineWorld& fw, const mission::Mission& m);
+
+/// The coarse map of the mission priced by the fine level: the mission's kinds
+/// (mission_kinds_map); a cell without a hub becomes no-fly (except the endpoints and the mid-air
+/// cell), a power station whose pad column is all blocked becomes regular, each with a note;
+/// every in-grid move is open with its least hub → face → neighbour's hub energy and time, or
+/// closed when no entrance connects the hubs. Notes are appended to `notes` when given.
+coarse::MacroMap derive_macro_map(const FineWorld& fw, const mission::Mission& m,
+                                  std::vector<std::string>* notes = nullptr);
 
 }  // namespace uavplan::planner

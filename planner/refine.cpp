@@ -1,6 +1,7 @@
 #include "planner/refine.hpp"
 
-#include "planner/coarse_adapter.hpp"
+#include <algorithm>
+#include <optional>
 
 namespace uavplan::planner {
 
@@ -19,68 +20,79 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   return z ^ (z >> 31);
 }
 
-std::vector<Voxel> voxels_where(const GridSpec& g, const std::vector<std::uint8_t>& flags) {
-  std::vector<Voxel> out;
-  for (std::size_t i = 0; i < flags.size(); ++i) {
-    if (flags[i]) out.push_back(geometry::voxel_from_index(g, i));
+}  // namespace
+
+Refinement RouteRefiner::refine(const RouteCells& route) {
+  Refinement out;
+  Targets targets;
+  if (!backward_pass(route, targets, out)) return out;
+  forward_pass(route, targets, out);
+  if (out.failure == RefineFailure::none && fw_.air) {
+    // The straight segment from the UAV's position to its entry voxel (never smoothed).
+    const Eigen::Vector3d e = geometry::voxel_center_W(fw_.grid, fw_.air->cell, fw_.air->voxel);
+    out.pieces.insert(out.pieces.begin(), Piece{fw_.air->cell, 0, {fw_.air->position_m, e}, false});
   }
   return out;
 }
 
-}  // namespace
-
-Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
-                                const std::vector<bool>& recharge,
-                                const std::optional<Voxel>& first_entry) {
-  Refinement out;
+bool RouteRefiner::backward_pass(const RouteCells& route, Targets& t, Refinement& out) const {
+  const GridSpec& g = fw_.grid;
+  const std::vector<MacroCell>& cells = route.cells;
   const std::size_t k = cells.size() - 1;
-  // 1. Backward pass: per route position the voxels from which the rest of the route refines
-  //    (entry sets), so that the forward pass can never walk into a dead end.
+  // Per route position the voxels from which the rest of the route refines (entry sets).
   std::vector<std::vector<std::uint8_t>> valid_entry(cells.size());
-  std::vector<std::vector<Voxel>> exits(cells.size()), valid_pad(cells.size());
+  t.exits.assign(cells.size(), {});
+  t.pads.assign(cells.size(), {});
   for (std::size_t i = k + 1; i-- > 0;) {
-    const fine::FineVoxelMap& map = map_of(fw_, g_, cells[i]);
+    const fine::FineVoxelMap& map = fw_.map(cells[i]);
     std::vector<std::uint8_t> reach;
     if (i == k) {
       reach = fine::can_reach_goal(map, {}, true);
     } else {
       const Move face = move_between(cells[i], cells[i + 1]);
-      for (const fine::Entrance& e : fine::entrances(map, map_of(fw_, g_, cells[i + 1]), face)) {
-        if (valid_entry[i + 1][geometry::voxel_index(g_, e.to)]) exits[i].push_back(e.from);
+      for (const fine::Entrance& e : fine::entrances(map, fw_.map(cells[i + 1]), face)) {
+        if (valid_entry[i + 1][geometry::voxel_index(g, e.to)]) t.exits[i].push_back(e.from);
       }
-      if (exits[i].empty()) {
+      if (t.exits[i].empty()) {
         out.failure = RefineFailure::move_blocked;
         out.failed_index = static_cast<int>(i);
         out.reason = "no fine crossing from " + geometry::to_string(cells[i]) + " into " +
                      geometry::to_string(cells[i + 1]) + " connects to the rest of the route";
-        return out;
+        return false;
       }
-      reach = fine::can_reach_goal(map, exits[i], false);
+      reach = fine::can_reach_goal(map, t.exits[i], false);
     }
-    if (recharge[i]) {
-      for (const Voxel& v : fw_.fields[geometry::macro_index(g_, cells[i])].pad_free) {
-        if (reach[geometry::voxel_index(g_, v)]) valid_pad[i].push_back(v);
+    if (route.recharge[i]) {
+      for (const Voxel& v : fw_.fields_of(cells[i]).pad_free) {
+        if (reach[geometry::voxel_index(g, v)]) t.pads[i].push_back(v);
       }
-      if (valid_pad[i].empty()) {
+      if (t.pads[i].empty()) {
         out.failure = i == k ? RefineFailure::landing : RefineFailure::move_blocked;
         out.failed_index = static_cast<int>(i);
         out.reason = "the pad of power station " + geometry::to_string(cells[i]) +
                      " does not connect to the way on";
-        return out;
+        return false;
       }
-      reach = fine::can_reach_goal(map, valid_pad[i], false);
+      reach = fine::can_reach_goal(map, t.pads[i], false);
     }
     valid_entry[i] = std::move(reach);
-    if (i == k && voxels_where(g_, valid_entry[i]).empty()) {
+    if (i == k && std::none_of(valid_entry[i].begin(), valid_entry[i].end(),
+                               [](std::uint8_t r) { return r != 0; })) {
       out.failure = RefineFailure::landing;
       out.reason = "no landing is possible at the destination pad " + geometry::to_string(cells[i]);
-      return out;
+      return false;
     }
   }
-  // 2. Forward pass: fly each cell from where the previous one left off.
-  std::optional<Voxel> entry = first_entry;
+  return true;
+}
+
+void RouteRefiner::forward_pass(const RouteCells& route, const Targets& t, Refinement& out) {
+  const std::vector<MacroCell>& cells = route.cells;
+  const std::size_t k = cells.size() - 1;
+  std::optional<Voxel> entry;
+  if (fw_.air) entry = fw_.air->voxel;
   for (std::size_t i = 0; i <= k; ++i) {
-    const fine::FineVoxelMap& map = map_of(fw_, g_, cells[i]);
+    const fine::FineVoxelMap& map = fw_.map(cells[i]);
     fine::FineQuery q;
     if (entry) {
       q.start = {*entry};
@@ -88,14 +100,14 @@ Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
       q.takeoff = true;
     }
     std::uint64_t part = 0;
-    if (recharge[i]) {
-      q.goal = valid_pad[i];
-      fine::FinePath to_pad = solve(map, q, i, part++);
+    if (route.recharge[i]) {
+      q.goal = t.pads[i];
+      const fine::FinePath to_pad = solve(map, q, i, part++);
       if (to_pad.status != fine::FineStatus::found) {
         out.failure = entry ? RefineFailure::move_blocked : RefineFailure::takeoff;
         out.failed_index = static_cast<int>(i) - 1;
         out.reason = "cannot reach the pad of " + geometry::to_string(cells[i]);
-        return out;
+        return;
       }
       out.pieces.push_back({cells[i], static_cast<int>(i), to_pad.waypoints_W, true});
       q = fine::FineQuery{};
@@ -105,36 +117,37 @@ Refinement RouteRefiner::refine(const std::vector<MacroCell>& cells,
       q.land = true;
       q.goal.clear();
     } else {
-      q.goal = exits[i];
+      q.goal = t.exits[i];
     }
-    fine::FinePath path = solve(map, q, i, part);
+    const fine::FinePath path = solve(map, q, i, part);
     if (path.status != fine::FineStatus::found) {
-      out.failure = !entry && !recharge[i] ? RefineFailure::takeoff : RefineFailure::move_blocked;
+      out.failure =
+          !entry && !route.recharge[i] ? RefineFailure::takeoff : RefineFailure::move_blocked;
       out.failed_index = static_cast<int>(i) - 1;
       out.reason = "the fine level finds no way through " + geometry::to_string(cells[i]);
       if (out.failed_index < 0) {
         out.reason =
-            first_entry
+            fw_.air
                 ? "no way on from the UAV's position in " + geometry::to_string(cells[i])
                 : "no take-off from the start pad " + geometry::to_string(cells[i]) + " leads on";
       }
-      return out;
+      return;
     }
     out.pieces.push_back({cells[i], static_cast<int>(i), path.waypoints_W, false});
-    if (i < k) entry = fine::across(g_, path.voxels.back(), move_between(cells[i], cells[i + 1]));
+    if (i < k) {
+      entry = fine::across(fw_.grid, path.voxels.back(), move_between(cells[i], cells[i + 1]));
+    }
   }
-  out.fallbacks = fallbacks_;
-  return out;
 }
 
 fine::FinePath RouteRefiner::solve(const fine::FineVoxelMap& map, const fine::FineQuery& q,
                                    std::size_t i, std::uint64_t part) {
-  fine::FinePath p = fine::solve_fine(map, q, m_.uav, opt_.fine_method, fine::FineQParams{},
-                                      mix_seed(opt_.seed, i, part));
-  if (opt_.fine_method == mission::FineMethod::q && !p.converged) {
+  fine::FinePath p =
+      fine::solve_fine(map, q, uav_, method_, fine::FineQParams{}, mix_seed(seed_, i, part));
+  if (method_ == mission::FineMethod::q && !p.converged) {
     // The learner ran out of budget: take the reference answer and count it (reported).
     ++fallbacks_;
-    p = fine::solve_exact(map, q, m_.uav);
+    p = fine::solve_exact(map, q, uav_);
   }
   return p;
 }

@@ -11,6 +11,7 @@
 #include "geometry/grid.hpp"
 #include "mission/mission_io.hpp"
 #include "mission/uav_model.hpp"
+#include "planner/trajectory.hpp"
 
 namespace uavplan::planner {
 
@@ -108,25 +109,6 @@ std::vector<plan::RouteStep> flown_route(const plan::Plan& old,
   return steps;
 }
 
-void fill_summary(plan::Plan& p, const mission::UavParams& uav) {
-  plan::PlanSummary& s = p.summary;
-  const auto& w = p.trajectory;
-  s.time_s = w.back().t_s;
-  s.distance_m = 0.0;
-  s.energy = 0.0;
-  s.min_battery = 1.0;
-  s.recharges = 0;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i > 0) {
-      s.distance_m += (w[i].position_m - w[i - 1].position_m).norm();
-      s.energy += mission::segment_energy(uav, w[i - 1].position_m, w[i].position_m);
-    }
-    s.min_battery = std::min(s.min_battery, w[i].battery);
-    if (w[i].event == plan::WaypointEvent::recharge) ++s.recharges;
-  }
-  s.coarse_steps = static_cast<int>(p.route.size()) - 1;
-}
-
 }  // namespace
 
 ReplanResult replan_mission(const mission::Mission& original, const plan::Plan& old_plan,
@@ -195,7 +177,7 @@ ReplanResult replan_mission(const mission::Mission& original, const plan::Plan& 
     route.insert(route.end(), np.route.begin(), np.route.end());
   }
   res.plan.route = std::move(route);
-  fill_summary(res.plan, updated.uav);
+  res.plan.summary = summarize(res.plan, updated.uav);
   return res;
 }
 

@@ -1,5 +1,8 @@
 uavplan_add_test(test_planner SOURCES planner_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission)
+# The stages on their own: macro costs against the exact fine solver, conversions, stitching.
+uavplan_add_test(test_planner_stages SOURCES macro_costs_test.cpp stages_test.cpp
+                 LIBS uavplan::planner uavplan::fine uavplan::mission)
 uavplan_add_test(test_planner_random SOURCES planner_random_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission LABELS slow)
 uavplan_add_test(test_replan SOURCES replan_test.cpp
