@@ -43,19 +43,13 @@ int cmd_replan(const ReplanCliOptions& o, std::ostream& out, std::ostream& err) 
   }
   planner::PlannerOptions po = planner::options_from_mission(m);
   po.seed = old.seed;
-  const auto coarse = mission::coarse_method_from_string(old.coarse_method);
-  const auto fine = mission::fine_method_from_string(old.fine_method);
-  if (!coarse || *coarse == mission::CoarseMethod::paper) {
+  if (old.coarse_method == mission::CoarseMethod::paper) {
     throw mission::InputError(plan_file, "/coarse/method",
                               "expected energy or exact (the paper learner always starts at the "
-                              "mission's start, it cannot re-plan mid-flight), got \"" +
-                                  old.coarse_method + "\"");
+                              "mission's start, it cannot re-plan mid-flight), got \"paper\"");
   }
-  if (!fine)
-    throw mission::InputError(plan_file, "/fine/method",
-                              "expected q or exact, got \"" + old.fine_method + "\"");
-  po.coarse_method = *coarse;
-  po.fine_method = *fine;
+  po.coarse_method = old.coarse_method;
+  po.fine_method = old.fine_method;
   po.threads = o.threads;
   const mission::MapUpdate update = mission::read_update(o.update, m);
   const mission::Mission updated = mission::apply_update(m, update);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/grid.hpp"
+#include "mission/mission.hpp"
 
 namespace uavplan::plan {
 
@@ -55,8 +56,8 @@ struct Plan {
   std::string mission;
   bool feasible{false};
   std::string reason;  ///< set when !feasible: a sentence naming what blocks the mission
-  std::string coarse_method{"energy"};
-  std::string fine_method{"q"};
+  mission::CoarseMethod coarse_method{mission::CoarseMethod::energy};  ///< SPEC `coarse.method`
+  mission::FineMethod fine_method{mission::FineMethod::q};             ///< SPEC `fine.method`
   std::uint64_t seed{1};
   bool coarse_only{false};
   std::vector<RouteStep> route;

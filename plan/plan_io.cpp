@@ -166,7 +166,13 @@ Plan read_document(const Reader& r, const json& doc) {
   const json* coarse = plan.feasible ? &r.require(doc, "", "coarse") : r.find(doc, "coarse");
   if (coarse != nullptr) {
     r.object(*coarse, "/coarse");
-    plan.coarse_method = r.string(r.require(*coarse, "/coarse", "method"), "/coarse/method");
+    const json& method = r.require(*coarse, "/coarse", "method");
+    const auto cm = mission::coarse_method_from_string(r.string(method, "/coarse/method"));
+    if (!cm) {
+      r.fail("/coarse/method",
+             "expected \"paper\", \"energy\" or \"exact\", got " + describe(method));
+    }
+    plan.coarse_method = *cm;
     const json& route = r.array(r.require(*coarse, "/coarse", "route"), "/coarse/route");
     plan.route.reserve(route.size());
     for (std::size_t i = 0; i < route.size(); ++i) {
@@ -208,7 +214,11 @@ Plan read_document(const Reader& r, const json& doc) {
 
   if (const json* fine = r.find(doc, "fine")) {
     r.object(*fine, "/fine");
-    if (const json* m = r.find(*fine, "method")) plan.fine_method = r.string(*m, "/fine/method");
+    if (const json* m = r.find(*fine, "method")) {
+      const auto fm = mission::fine_method_from_string(r.string(*m, "/fine/method"));
+      if (!fm) r.fail("/fine/method", "expected \"q\" or \"exact\", got " + describe(*m));
+      plan.fine_method = *fm;
+    }
   }
   if (const json* seed = r.find(doc, "seed")) plan.seed = r.unsigned_integer(*seed, "/seed");
   return plan;
@@ -254,7 +264,7 @@ std::string plan_to_json(const Plan& plan) {
     w.string(plan.reason);
   }
   w.raw(",\n  \"coarse\": {\n    \"method\": ");
-  w.string(plan.coarse_method);
+  w.string(mission::to_string(plan.coarse_method));
   w.raw(",\n    \"route\": [");
   for (std::size_t i = 0; i < plan.route.size(); ++i) {
     const RouteStep& s = plan.route[i];
@@ -309,7 +319,7 @@ std::string plan_to_json(const Plan& plan) {
   w.raw(", \"coarse_steps\": ");
   w.integer(s.coarse_steps);
   w.raw("},\n  \"fine\": {\"method\": ");
-  w.string(plan.fine_method);
+  w.string(mission::to_string(plan.fine_method));
   w.raw("},\n  \"seed\": ");
   w.integer(plan.seed);
   w.raw("\n}\n");

@@ -29,8 +29,8 @@ double seconds_since(Clock::time_point t0) {
 plan::Plan base_plan(const mission::Mission& m, const PlannerOptions& opt) {
   plan::Plan p;
   p.mission = m.name;
-  p.coarse_method = mission::to_string(opt.coarse_method);
-  p.fine_method = mission::to_string(opt.fine_method);
+  p.coarse_method = opt.coarse_method;
+  p.fine_method = opt.fine_method;
   p.seed = opt.seed;
   p.coarse_only = opt.coarse_only;
   return p;

@@ -61,6 +61,22 @@ TEST(PlanIo, RoundTripFullPlanIsExact) {
   EXPECT_FALSE(std::signbit(back.trajectory[2].position_m.z()));
 }
 
+TEST(PlanIo, EveryMethodRoundTrips) {
+  for (auto c : {mission::CoarseMethod::paper, mission::CoarseMethod::energy,
+                 mission::CoarseMethod::exact}) {
+    for (auto f : {mission::FineMethod::q, mission::FineMethod::exact}) {
+      Plan p = testing::small_plan();
+      p.coarse_method = c;
+      p.fine_method = f;
+      const std::string text = plan_to_json(p);
+      EXPECT_THAT(text, HasSubstr(std::string("\"method\": \"") + mission::to_string(c) + "\","));
+      EXPECT_THAT(text, HasSubstr(std::string("\"fine\": {\"method\": \"") + mission::to_string(f) +
+                                  "\"}"));
+      EXPECT_EQ(parse_plan(text, "mem.json"), p);
+    }
+  }
+}
+
 TEST(PlanIo, RoundTripCoarseOnlyAndInfeasible) {
   const Plan coarse = testing::small_coarse_plan();
   const std::string text = plan_to_json(coarse);
@@ -88,8 +104,8 @@ TEST(PlanIo, LayoutIsPinned) {
   Plan p;
   p.mission = "tiny";
   p.feasible = true;
-  p.coarse_method = "energy";
-  p.fine_method = "q";
+  p.coarse_method = mission::CoarseMethod::energy;
+  p.fine_method = mission::FineMethod::q;
   p.seed = 3;
   p.route = {{{1, 1}, 1.0, true}, {{2, 1}, 0.9, false}};
   p.policy = {"D*"};
@@ -252,6 +268,23 @@ TEST(PlanIo, ReadErrorsNameThePointer) {
   {
     const auto e = error_of(std::string(100, '[') + std::string(100, ']'));
     EXPECT_THAT(e.message(), HasSubstr("nesting deeper"));
+  }
+  {
+    // The methods are SPEC's names (the planner's enums), as the mission reader has them.
+    const auto e = error_of(edited("\"method\": \"exact\",", "\"method\": \"sarsa\","));
+    EXPECT_EQ(e.pointer(), "/coarse/method");
+    EXPECT_EQ(e.message(), "expected \"paper\", \"energy\" or \"exact\", got \"sarsa\"");
+  }
+  {
+    const auto e =
+        error_of(edited("\"fine\": {\"method\": \"exact\"}", "\"fine\": {\"method\": 1}"));
+    EXPECT_EQ(e.pointer(), "/fine/method");
+  }
+  {
+    const auto e =
+        error_of(edited("\"fine\": {\"method\": \"exact\"}", "\"fine\": {\"method\": \"ppo\"}"));
+    EXPECT_EQ(e.pointer(), "/fine/method");
+    EXPECT_EQ(e.message(), "expected \"q\" or \"exact\", got \"ppo\"");
   }
   EXPECT_EQ(error_of("[]").message(), "expected an object, got []");
   EXPECT_EQ(error_of("{\"feasible\": true}").message(), "missing required field \"mission\"");

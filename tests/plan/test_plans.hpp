@@ -79,8 +79,8 @@ inline Plan small_plan() {
   Plan p;
   p.mission = "small";
   p.feasible = true;
-  p.coarse_method = "exact";
-  p.fine_method = "exact";
+  p.coarse_method = mission::CoarseMethod::exact;
+  p.fine_method = mission::FineMethod::exact;
   p.seed = 7;
   p.route = {{{0, 0}, 1.0, false},
              {{0, 1}, 0.9, false},
