@@ -371,7 +371,9 @@ std::string check_path(const FineVoxelMap& map, const FineQuery& query,
   const auto term = mdp.terminal_cost(geometry::voxel_index(g, path.voxels.back()));
   if (!term) return "the last voxel is not a goal";
   energy += *term;
-  if (std::abs(energy - path.energy) > 1e-9) return "energy does not match the moves";
+  if (std::abs(energy - path.energy) > mission::kBatteryTolerance) {
+    return "energy does not match the moves";
+  }
   if (path.takeoff != query.takeoff || path.land != query.land)
     return "take-off/landing flags differ";
   const std::size_t expect = path.voxels.size() + (path.takeoff ? 1 : 0) + (path.land ? 1 : 0);

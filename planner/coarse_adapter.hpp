@@ -13,6 +13,7 @@
 #include "coarse/coarse.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission.hpp"
+#include "mission/uav_model.hpp"
 #include "plan/plan.hpp"
 
 namespace uavplan::planner {
@@ -24,6 +25,9 @@ static_assert(static_cast<int>(coarse::Move::D) == static_cast<int>(geometry::Mo
 static_assert(static_cast<int>(coarse::Move::L) == static_cast<int>(geometry::Move::L));
 static_assert(static_cast<int>(coarse::Move::R) == static_cast<int>(geometry::Move::R));
 static_assert(coarse::kNumMoves == 4);
+// The coarse leaf cannot see mission/uav_model.hpp: it keeps its own copy of the battery
+// tolerance, which must be the one the planner checks trajectories with.
+static_assert(coarse::kBatteryTol == mission::kBatteryTolerance);
 
 /// A macro cell in the coarse layer's type and back.
 inline coarse::Cell to_coarse(const geometry::MacroCell& c) { return {c.row, c.col}; }

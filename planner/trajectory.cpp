@@ -42,7 +42,8 @@ Stitched stitch(const std::vector<Piece>& pieces, const mission::UavParams& uav,
       st.waypoints.push_back(w);
       st.waypoint_route_index.push_back(piece.route_index);
       st.min_battery = std::min(st.min_battery, battery);
-      if (battery < uav.min_battery - 1e-12 && st.first_violation_route_index < 0) {
+      if (battery < uav.min_battery - mission::kBatteryTolerance &&
+          st.first_violation_route_index < 0) {
         st.first_violation_route_index = piece.route_index;
       }
     }

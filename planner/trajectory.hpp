@@ -24,8 +24,9 @@ struct Stitched {
   std::vector<plan::Waypoint> waypoints;
   std::vector<int> waypoint_route_index;  ///< route index of the piece each waypoint ends
   double min_battery{1.0};                ///< lowest battery on arrival anywhere
-  int first_violation_route_index{-1};    ///< first piece whose battery broke min_battery
-  double energy{0.0};                     ///< drawn along the whole trajectory
+  /// First piece whose battery fell below min_battery − mission::kBatteryTolerance, or -1.
+  int first_violation_route_index{-1};
+  double energy{0.0};  ///< drawn along the whole trajectory
 };
 
 /// Stitches the pieces (a point that ends one piece and starts the next is kept once), with time

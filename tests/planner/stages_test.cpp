@@ -108,6 +108,19 @@ TEST(Trajectory, MidAirStitchStartsFromTheState) {
   EXPECT_EQ(st.first_violation_route_index, 0);  // 0.1 < min_battery 0.2
 }
 
+TEST(Trajectory, ViolationsAllowTheBatteryTolerance) {
+  // 1 m is 0.001 of a battery: 800.0000005 m leave min_battery − 5e-10 (within the tolerance the
+  // coarse level plans with), 800.000002 m leave min_battery − 2e-9 (a violation).
+  const mission::UavParams u = small_uav();
+  const auto last_battery_violates = [&](double length_m) {
+    return stitch({{{0, 0}, 0, {{0, 0, 0}, {length_m, 0, 0}}, false}}, u)
+               .first_violation_route_index == 0;
+  };
+  EXPECT_FALSE(last_battery_violates(800.0));
+  EXPECT_FALSE(last_battery_violates(800.0000005));
+  EXPECT_TRUE(last_battery_violates(800.000002));
+}
+
 TEST(Trajectory, OverrunRaisesTheLegSinceTheLastRecharge) {
   const mission::UavParams u = small_uav();
   // Route [0,0] → [0,1] (recharge) → [0,2] → [0,3]; the coarse map charges 0.1 a move, the
