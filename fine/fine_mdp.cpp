@@ -28,29 +28,6 @@ void check_uav(const mission::UavParams& uav) {
 
 }  // namespace
 
-double segment_energy(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav) {
-  // SPEC: (length_m / speed_mps + climb_m · climb_s_per_m) / endurance_s, climb = height gained.
-  const double length_m = (b_m - a_m).norm();
-  const double climb_m = std::max(0.0, b_m.z() - a_m.z());
-  return (length_m / uav.speed_mps + climb_m * uav.climb_s_per_m) / uav.endurance_s;
-}
-
-double segment_time_s(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav) {
-  return (b_m - a_m).norm() / uav.speed_mps;
-}
-
-double takeoff_energy(const GridSpec& grid, const mission::UavParams& uav) {
-  const double h = grid.altitudes_m.at(0);
-  return segment_energy({0, 0, 0}, {0, 0, h}, uav);
-}
-
-double landing_energy(const GridSpec& grid, const mission::UavParams& uav) {
-  const double h = grid.altitudes_m.at(0);
-  return segment_energy({0, 0, h}, {0, 0, 0}, uav);
-}
-
 FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission::UavParams& uav)
     : map_(&map), query_(query), uav_(uav) {
   check_uav(uav);
@@ -81,12 +58,12 @@ FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission:
       const Voxel t = geometry::neighbour(v, m);
       if (!geometry::contains(g, t) || !map.can_move(v, m)) continue;
       cost_[s * 6 + static_cast<std::size_t>(act)] =
-          segment_energy(a, geometry::voxel_center_M(g, t), uav);
+          mission::segment_energy(uav, a, geometry::voxel_center_M(g, t));
     }
   }
   goal_cost_.assign(n, -1.0);
   if (query.land) {
-    const double e = landing_energy(g, uav);
+    const double e = mission::landing_energy(uav, g.altitudes_m.at(0));
     for (const Voxel& v : pad_column(g)) {
       if (v.level == 0 && map.ground_link({v.row, v.col}))
         goal_cost_[geometry::voxel_index(g, v)] = e;
@@ -96,7 +73,7 @@ FineMdp::FineMdp(const FineVoxelMap& map, const FineQuery& query, const mission:
   }
   std::vector<double> src(n, kInf);
   if (query.takeoff) {
-    const double e = takeoff_energy(g, uav);
+    const double e = mission::takeoff_energy(uav, g.altitudes_m.at(0));
     for (const Voxel& v : pad_column(g)) {
       if (v.level == 0 && map.ground_link({v.row, v.col})) src[geometry::voxel_index(g, v)] = e;
     }
@@ -130,17 +107,34 @@ FineMdp::Step FineMdp::step(std::size_t s, int a) const {
 }
 
 std::vector<std::uint8_t> FineMdp::can_reach_goal() const {
-  const GridSpec& g = map_->grid;
-  const std::size_t n = num_states();
+  return fine::can_reach_goal(*map_, query_.goal, query_.land);
+}
+
+std::vector<std::uint8_t> can_reach_goal(const FineVoxelMap& map, std::span<const Voxel> goal,
+                                         bool land) {
+  const GridSpec& g = map.grid;
+  const std::size_t n = map.voxel_count();
   std::vector<std::uint8_t> reach(n, 0);
   std::deque<std::size_t> queue;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (is_goal(s)) {
-      reach[s] = 1;
-      queue.push_back(s);
+  const auto add_goal = [&](const Voxel& v) {
+    const std::size_t s = geometry::voxel_index(g, v);
+    if (reach[s]) return;
+    reach[s] = 1;
+    queue.push_back(s);
+  };
+  if (land) {
+    for (const Voxel& v : pad_column(g)) {
+      if (v.level == 0 && map.ground_link({v.row, v.col})) add_goal(v);
+    }
+  } else {
+    for (const Voxel& v : goal) {
+      if (!geometry::contains(g, v)) {
+        throw std::invalid_argument("can_reach_goal: a goal voxel is outside the fine grid");
+      }
+      add_goal(v);
     }
   }
-  // Backward flood fill: p reaches when some allowed move p → t has t reaching.
+  // Backward flood fill: p reaches when some flyable move p → t inside the cell has t reaching.
   while (!queue.empty()) {
     const std::size_t t = queue.front();
     queue.pop_front();
@@ -150,7 +144,7 @@ std::vector<std::uint8_t> FineMdp::can_reach_goal() const {
       const Voxel vp = geometry::neighbour(vt, opposite(m));  // p such that p --m--> t
       if (!geometry::contains(g, vp)) continue;
       const std::size_t p = geometry::voxel_index(g, vp);
-      if (reach[p] || !allowed(p, a)) continue;
+      if (reach[p] || !map.can_move(vp, m)) continue;
       reach[p] = 1;
       queue.push_back(p);
     }

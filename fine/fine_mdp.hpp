@@ -6,9 +6,10 @@
 // States are voxels; actions the six moves U D L R A W. Blocked voxels and moves whose segment
 // is not free are FORBIDDEN (masked), not penalised: the map is known in advance, and a penalised
 // move could still appear in a learned policy and produce an invalid trajectory.
-// Reward of a move = −(its SPEC energy): (length_m/speed_mps + climb_m·climb_s_per_m)/endurance_s,
-// length one fine cell horizontally, the altitude gap for A/W (gaps may differ), climb only on A.
-// Take-off: from (pad centre, z = 0) to level 0; landing: level 0 to the ground (SPEC events).
+// Reward of a move = −(its SPEC energy, mission/uav_model.hpp): (length_m/speed_mps +
+// climb_m·climb_s_per_m)/endurance_s, length one fine cell horizontally, the altitude gap for A/W
+// (gaps may differ), climb only on A. Take-off: from (pad centre, z = 0) to level 0; landing:
+// level 0 to the ground (SPEC events).
 // Units: energy as a fraction of a full battery, time in seconds, metres.
 #pragma once
 
@@ -17,11 +18,13 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::fine {
 
@@ -32,16 +35,6 @@ struct FineQuery {
   std::vector<geometry::Voxel> goal;  ///< reaching any ends the query; ignored when land
   bool land{false};  ///< end on the ground below a pad cell with a free ground link
 };
-
-/// SPEC energy of one straight segment (fraction of a battery).
-double segment_energy(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav);
-/// SPEC time of one straight segment: length / speed (climbing costs energy, not time).
-double segment_time_s(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
-                      const mission::UavParams& uav);
-/// Energy of the take-off segment (ground → altitudes_m[0]) and of the landing segment.
-double takeoff_energy(const geometry::GridSpec& grid, const mission::UavParams& uav);
-double landing_energy(const geometry::GridSpec& grid, const mission::UavParams& uav);
 
 /// The fine MDP of one map and query (a small model interface, as the coarse learners use).
 /// States: voxel_index; actions: int(Move). The map must outlive the MDP.
@@ -75,7 +68,8 @@ class FineMdp {
   Step step(std::size_t s, int a) const;
 
   /// States from which some goal can be reached through allowed moves (backward flood fill),
-  /// 1 per state: reachability, not values.
+  /// 1 per state: reachability, not values. The same as fine::can_reach_goal(map(),
+  /// query().goal, query().land).
   std::vector<std::uint8_t> can_reach_goal() const;
 
   const FineVoxelMap& map() const { return *map_; }
@@ -90,5 +84,13 @@ class FineMdp {
   std::vector<double> goal_cost_;  ///< per s; −1 when not a goal
   std::vector<std::pair<std::size_t, double>> sources_;
 };
+
+/// Voxels of the map from which a goal can be reached through flyable moves (a backward flood
+/// fill, 1 per voxel): reachability needs no start, hence no query. `land`: the goals are the
+/// level-0 pad voxels whose ground link is free (`goal` is ignored); otherwise the voxels of
+/// `goal` (none reach when it is empty). Throws std::invalid_argument for a goal voxel outside
+/// the fine grid.
+std::vector<std::uint8_t> can_reach_goal(const FineVoxelMap& map,
+                                         std::span<const geometry::Voxel> goal, bool land);
 
 }  // namespace uavplan::fine

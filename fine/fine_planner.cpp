@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mission/uav_model.hpp"
+
 namespace uavplan::fine {
 
 using geometry::GridSpec;
@@ -58,7 +60,7 @@ FinePath make_path(const FineMdp& mdp, const std::vector<std::size_t>& states) {
   for (std::size_t i = 0; i + 1 < p.waypoints_W.size(); ++i) {
     p.length_m += (p.waypoints_W[i + 1] - p.waypoints_W[i]).norm();
   }
-  p.time_s = p.length_m / uav.speed_mps;
+  p.time_s = mission::flight_time_s(uav, p.length_m);
   return p;
 }
 
@@ -81,10 +83,8 @@ std::vector<double> lower_bounds(const FineMdp& mdp) {
     const Eigen::Vector3d p = geometry::voxel_center_M(g, geometry::voxel_from_index(g, s));
     for (const auto& [q, term] : goals) {
       const Eigen::Vector3d d = (q - p).cwiseAbs();
-      const double e = ((d.x() + d.y() + d.z()) / uav.speed_mps +
-                        std::max(0.0, q.z() - p.z()) * uav.climb_s_per_m) /
-                           uav.endurance_s +
-                       term;
+      const double e =
+          mission::flight_energy(uav, d.x() + d.y() + d.z(), std::max(0.0, q.z() - p.z())) + term;
       h[s] = std::min(h[s], e);
     }
   }
@@ -144,6 +144,54 @@ FinePath solve_exact(const FineVoxelMap& map, const FineQuery& query,
   for (std::size_t s = best_goal; s != n; s = parent[s]) states.push_back(s);
   std::reverse(states.begin(), states.end());
   return make_path(mdp, states);
+}
+
+EnergyField energy_field(const FineMdp& mdp, std::span<const FieldSeed> seeds,
+                         FieldDirection direction) {
+  const GridSpec& g = mdp.map().grid;
+  const mission::UavParams& uav = mdp.uav();
+  const std::size_t n = mdp.num_states();
+  EnergyField f{std::vector<double>(n, kInf), std::vector<double>(n, kInf)};
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (const FieldSeed& s : seeds) {
+    if (s.energy < f.energy[s.state]) {
+      f.energy[s.state] = s.energy;
+      f.time_s[s.state] = s.time_s;
+      open.push({s.energy, s.state});
+    }
+  }
+  while (!open.empty()) {
+    const auto [e, s] = open.top();
+    open.pop();
+    if (e > f.energy[s]) continue;
+    const Voxel vs = geometry::voxel_from_index(g, s);
+    for (int a = 0; a < 6; ++a) {
+      std::size_t p;  // the state the label extends to: s --a--> p, or p --a--> s backward
+      double c;
+      if (direction == FieldDirection::forward) {
+        if (!mdp.allowed(s, a)) continue;
+        p = mdp.next(s, a);
+        c = mdp.cost(s, a);
+      } else {
+        const Voxel vp = geometry::neighbour(vs, opposite(static_cast<Move>(a)));
+        if (!geometry::contains(g, vp)) continue;
+        p = geometry::voxel_index(g, vp);
+        if (!mdp.allowed(p, a)) continue;
+        c = mdp.cost(p, a);
+      }
+      const double e1 = e + c;
+      if (e1 < f.energy[p]) {
+        f.energy[p] = e1;
+        f.time_s[p] =
+            f.time_s[s] +
+            mission::segment_time_s(uav, geometry::voxel_center_M(g, vs),
+                                    geometry::voxel_center_M(g, geometry::voxel_from_index(g, p)));
+        open.push({e1, p});
+      }
+    }
+  }
+  return f;
 }
 
 FinePath solve_q(const FineVoxelMap& map, const FineQuery& query, const mission::UavParams& uav,
@@ -323,7 +371,9 @@ std::string check_path(const FineVoxelMap& map, const FineQuery& query,
   const auto term = mdp.terminal_cost(geometry::voxel_index(g, path.voxels.back()));
   if (!term) return "the last voxel is not a goal";
   energy += *term;
-  if (std::abs(energy - path.energy) > 1e-9) return "energy does not match the moves";
+  if (std::abs(energy - path.energy) > mission::kBatteryTolerance) {
+    return "energy does not match the moves";
+  }
   if (path.takeoff != query.takeoff || path.land != query.land)
     return "take-off/landing flags differ";
   const std::size_t expect = path.voxels.size() + (path.takeoff ? 1 : 0) + (path.land ? 1 : 0);

@@ -8,9 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "fine/fine_mdp.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission_io.hpp"
+#include "mission/uav_model.hpp"
+#include "planner/trajectory.hpp"
 
 namespace uavplan::planner {
 
@@ -52,8 +53,8 @@ FlightState flight_state_at(const plan::Plan& p, const mission::UavParams& uav, 
   //    and time of the flown part from the SPEC energy model (what verify recomputes).
   const double f = (T - depart_s) / (w[i + 1].t_s - depart_s);
   s.position_m = w[i].position_m + f * (w[i + 1].position_m - w[i].position_m);
-  s.battery = leave_b - fine::segment_energy(w[i].position_m, s.position_m, uav);
-  s.t_s = depart_s + fine::segment_time_s(w[i].position_m, s.position_m, uav);
+  s.battery = leave_b - mission::segment_energy(uav, w[i].position_m, s.position_m);
+  s.t_s = depart_s + mission::segment_time_s(uav, w[i].position_m, s.position_m);
   s.interpolated = true;
   return s;
 }
@@ -106,25 +107,6 @@ std::vector<plan::RouteStep> flown_route(const plan::Plan& old,
     steps[k].battery = old.route[k].battery;
   }
   return steps;
-}
-
-void fill_summary(plan::Plan& p, const mission::UavParams& uav) {
-  plan::PlanSummary& s = p.summary;
-  const auto& w = p.trajectory;
-  s.time_s = w.back().t_s;
-  s.distance_m = 0.0;
-  s.energy = 0.0;
-  s.min_battery = 1.0;
-  s.recharges = 0;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (i > 0) {
-      s.distance_m += (w[i].position_m - w[i - 1].position_m).norm();
-      s.energy += fine::segment_energy(w[i - 1].position_m, w[i].position_m, uav);
-    }
-    s.min_battery = std::min(s.min_battery, w[i].battery);
-    if (w[i].event == plan::WaypointEvent::recharge) ++s.recharges;
-  }
-  s.coarse_steps = static_cast<int>(p.route.size()) - 1;
 }
 
 }  // namespace
@@ -195,7 +177,7 @@ ReplanResult replan_mission(const mission::Mission& original, const plan::Plan& 
     route.insert(route.end(), np.route.begin(), np.route.end());
   }
   res.plan.route = std::move(route);
-  fill_summary(res.plan, updated.uav);
+  res.plan.summary = summarize(res.plan, updated.uav);
   return res;
 }
 

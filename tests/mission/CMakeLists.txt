@@ -15,3 +15,4 @@ add_test(NAME Data.TowersExampleUpToDate
                  $<TARGET_FILE:make_example_towers> ${PROJECT_SOURCE_DIR}/data/default.json
                  ${CMAKE_CURRENT_BINARY_DIR}/towers-example.csv ${CMAKE_COMMAND}
                  ${PROJECT_SOURCE_DIR}/data/towers-example.csv)
+uavplan_add_test(test_uav_model SOURCES uav_model_test.cpp LIBS uavplan::mission)
