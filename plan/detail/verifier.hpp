@@ -1,0 +1,89 @@
+// plan/detail/verifier — the state of one verify_plan run and its checks, one file per group:
+// verifier.cpp (set-up, the run, message text), verify_route.cpp (route, policy, coarse-only
+// accounting, summary), verify_trajectory.cpp (waypoints and segments). Like the rest of
+// plan/, it uses only the verifier's own models (plan/detail/models.hpp), never the planner's.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/grid.hpp"
+#include "mission/mission.hpp"
+#include "plan/detail/bins.hpp"
+#include "plan/detail/octomap_obstacles.hpp"
+#include "plan/plan.hpp"
+#include "plan/verify.hpp"
+
+namespace uavplan::plan::detail {
+
+/// Numbers in messages: 7 significant digits, locale-independent.
+std::string num(double v);
+std::string cell_text(const geometry::MacroCell& c);
+std::string point_text(const Eigen::Vector3d& p);
+
+Violation viol(ViolationKind kind, std::string message);
+
+/// One failed point test, before it is turned into a Violation.
+struct PointFailure {
+  ViolationKind kind;
+  std::string message;
+};
+
+class Verifier {
+ public:
+  Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions& o);
+
+  VerifyReport run();
+
+ private:
+  using MacroCell = geometry::MacroCell;
+  using Vec3 = Eigen::Vector3d;
+
+  void add(Violation v) { rep_.violations.push_back(std::move(v)); }
+
+  bool is_ps(const MacroCell& c) const { return m_.is_power_station(c); }
+
+  bool windowed() const { return o_.from_time_s.has_value() || o_.until_time_s.has_value(); }
+  // Inside the time window, with the same slack as the time checks.
+  bool after_from(double t) const {
+    return !o_.from_time_s || t >= *o_.from_time_s - o_.time_rel_tol * (1.0 + std::abs(t));
+  }
+  bool before_until(double t) const {
+    return !o_.until_time_s || t <= *o_.until_time_s + o_.time_rel_tol * (1.0 + std::abs(t));
+  }
+  // Route no-fly test under a window: only cells that a waypoint in the window (by its t_s)
+  // lies in; coarse-only plans have no trajectory and keep the test.
+  bool cell_in_window(const MacroCell& c) const;
+
+  // verify_route.cpp
+  void check_route();
+  void check_policy();
+  void check_coarse_accounting();
+  void check_summary(double time_s, double distance_m, double energy, double min_b, int recharges);
+
+  // verify_trajectory.cpp
+  /// Every point test of SPEC "Models" at p. `skip_coverage` for exempted pad segments.
+  void test_point(const Vec3& p, const std::vector<int>& boxes, const std::vector<int>& zones,
+                  bool skip_coverage, std::vector<PointFailure>& out) const;
+  std::vector<int> boxes_near(const Vec3& lo, const Vec3& hi) const;
+  std::vector<int> zones_near(const Vec3& lo, const Vec3& hi) const;
+  void check_trajectory();
+
+  const mission::Mission& m_;
+  const Plan& p_;
+  const VerifyOptions& o_;
+  const geometry::GridSpec& g_;
+  std::vector<std::uint8_t> no_fly_;
+  double max_alt_m_{0.0};
+  double r_{0.0};
+  Bins box_bins_, zone_bins_;
+  std::unique_ptr<OctomapObstacles> octomap_;
+  VerifyReport rep_;
+};
+
+}  // namespace uavplan::plan::detail

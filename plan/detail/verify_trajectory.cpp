@@ -1,0 +1,260 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "plan/detail/models.hpp"
+#include "plan/detail/verifier.hpp"
+
+namespace uavplan::plan::detail {
+
+using Vec3 = Eigen::Vector3d;
+
+void Verifier::test_point(const Vec3& p, const std::vector<int>& boxes,
+                          const std::vector<int>& zones, bool skip_coverage,
+                          std::vector<PointFailure>& out) const {
+  const double tol = o_.position_tol_m;
+  if (!p.allFinite()) {
+    out.push_back({ViolationKind::out_of_bounds, "position is not a finite number"});
+    return;
+  }
+  const auto cell = macro_cell_at(g_, p.x(), p.y());
+  if (!cell) {
+    out.push_back({ViolationKind::out_of_bounds, "outside the area [0, " + num(g_.width_m()) +
+                                                     ") x [0, " + num(g_.height_m()) + ") m"});
+  } else if (no_fly_[geometry::macro_index(g_, *cell)] != 0) {
+    out.push_back({ViolationKind::no_fly_cell, "inside no-fly cell " + cell_text(*cell)});
+  }
+  if (p.z() < -tol || p.z() > max_alt_m_ + tol) {
+    out.push_back({ViolationKind::out_of_bounds,
+                   "altitude " + num(p.z()) + " m outside [0, " + num(max_alt_m_) + "] m"});
+  }
+  for (int i : zones) {
+    const auto& z = m_.no_fly_zones[static_cast<std::size_t>(i)];
+    if (in_zone(z, p)) {
+      out.push_back({ViolationKind::no_fly_zone,
+                     "inside no-fly zone " + std::to_string(i) + " (centre (" +
+                         num(z.center_m.x()) + ", " + num(z.center_m.y()) + ") m, radius " +
+                         num(z.radius_m) + " m, top " + num(z.top_m) + " m)"});
+      break;
+    }
+  }
+  const auto too_close = [&](double d) { return d < r_ - tol || d <= 0.0; };
+  for (int i : boxes) {
+    const auto& b = m_.obstacles[static_cast<std::size_t>(i)];
+    const double d = box_distance_m(b.min_m, b.max_m, p);
+    if (too_close(d)) {
+      out.push_back({ViolationKind::obstacle_clearance,
+                     num(d) + " m from obstacle box " + std::to_string(i) + " " +
+                         point_text(b.min_m) + "-" + point_text(b.max_m) + ", safety radius " +
+                         num(r_) + " m"});
+      break;
+    }
+  }
+  if (octomap_) {
+    const double d = octomap_->nearest_within(p, r_);
+    if (too_close(d)) {
+      out.push_back(
+          {ViolationKind::octomap_clearance,
+           num(d) + " m from an occupied OctoMap voxel, safety radius " + num(r_) + " m"});
+    }
+  }
+  if (!skip_coverage && !m_.base_stations.empty()) {
+    const Link l = link_at(m_.base_stations, m_.radio, p, o_.coverage_tol_db);
+    if (!l.covered) {
+      const auto& id = m_.base_stations[static_cast<std::size_t>(l.best)].id;
+      std::string msg = "best server " + id + ": SNR " + num(l.snr_db) + " dB";
+      if (l.snr_db < m_.radio.min_snr_db - o_.coverage_tol_db) {
+        msg += " < min_snr_db " + num(m_.radio.min_snr_db);
+      } else {
+        msg += ", SINR " + num(l.sinr_db) + " dB < min_sinr_db " + num(*m_.radio.min_sinr_db);
+      }
+      out.push_back({ViolationKind::coverage, msg});
+    }
+  }
+}
+
+std::vector<int> Verifier::boxes_near(const Vec3& lo, const Vec3& hi) const {
+  std::vector<int> ids = box_bins_.query(lo.x() - r_, lo.y() - r_, hi.x() + r_, hi.y() + r_);
+  // Keep boxes whose AABB comes within r of the segment's AABB in z as well.
+  std::erase_if(ids, [&](int i) {
+    const auto& b = m_.obstacles[static_cast<std::size_t>(i)];
+    return b.min_m.z() > hi.z() + r_ || b.max_m.z() < lo.z() - r_;
+  });
+  return ids;
+}
+std::vector<int> Verifier::zones_near(const Vec3& lo, const Vec3& hi) const {
+  return zone_bins_.query(lo.x(), lo.y(), hi.x(), hi.y());
+}
+
+void Verifier::check_trajectory() {
+  const auto& w = p_.trajectory;
+  const std::size_t n = w.size();
+  if (n == 0) {
+    add(viol(ViolationKind::takeoff, "the trajectory is empty (a full plan needs one)"));
+    return;
+  }
+  rep_.segments = n - 1;
+  const double tol = o_.position_tol_m;
+  const auto wp = [&](std::size_t i, ViolationKind k, std::string msg, double t_c) {
+    Violation v = viol(k, std::move(msg));
+    v.waypoint_index = static_cast<int>(i);
+    v.position_m = w[i].position_m;
+    v.cell = macro_cell_at(g_, w[i].position_m.x(), w[i].position_m.y());
+    v.t_s = t_c;
+    add(std::move(v));
+  };
+
+  // 1. Battery and time recomputed from the energy model, waypoint by waypoint.
+  const auto& uav = m_.uav;
+  std::vector<double> b_c(n), t_c(n);
+  b_c[0] = 1.0;  // e(S) = E_max
+  t_c[0] = 0.0;
+  double distance_m = 0.0, energy = 0.0;
+  int recharges = 0;
+  std::vector<double> leave_t(n), leave_b(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    leave_t[i] = t_c[i];
+    leave_b[i] = b_c[i];
+    if (i > 0 && i + 1 < n &&
+        (w[i].event == WaypointEvent::takeoff || w[i].event == WaypointEvent::land)) {
+      wp(i, ViolationKind::event,
+         std::string("event ") + to_string(w[i].event) +
+             " in the middle of the trajectory (only recharge is allowed there)",
+         t_c[i]);
+    }
+    if (w[i].event == WaypointEvent::recharge) {
+      ++recharges;
+      const auto c = macro_cell_at(g_, w[i].position_m.x(), w[i].position_m.y());
+      if (!c || !is_ps(*c) || !over_pad(g_, *c, w[i].position_m.x(), w[i].position_m.y())) {
+        wp(i, ViolationKind::recharge_off_pad,
+           "recharge at " + point_text(w[i].position_m) + " is not over a power-station pad",
+           t_c[i]);
+      }
+      // Applied anyway, so that one misplaced recharge is one violation, not a cascade.
+      leave_b[i] = 1.0;
+      leave_t[i] += uav.recharge_s;
+    }
+    if (i + 1 < n) {
+      const Vec3& a = w[i].position_m;
+      const Vec3& b = w[i + 1].position_m;
+      const double len = (b - a).norm();
+      const double e = segment_energy(a, b, uav.speed_mps, uav.climb_s_per_m, uav.endurance_s);
+      distance_m += len;
+      energy += e;
+      b_c[i + 1] = leave_b[i] - e;
+      t_c[i + 1] = leave_t[i] + len / uav.speed_mps;
+    }
+  }
+  // 2. Take-off and landing (SPEC: on the ground at the start / destination pad).
+  {
+    const Waypoint& a = w.front();
+    std::string why;
+    if (a.event != WaypointEvent::takeoff)
+      why = "first waypoint's event is not takeoff";
+    else if (std::abs(a.position_m.z()) > tol)
+      why = "take-off is not on the ground (z = " + num(a.position_m.z()) + " m)";
+    else if (!over_pad(g_, m_.start, a.position_m.x(), a.position_m.y()))
+      why = "take-off is not at the start pad of " + cell_text(m_.start);
+    if (!why.empty()) wp(0, ViolationKind::takeoff, why, 0.0);
+    const Waypoint& b = w.back();
+    why.clear();
+    if (b.event != WaypointEvent::land)
+      why = "last waypoint's event is not land";
+    else if (std::abs(b.position_m.z()) > tol)
+      why = "landing is not on the ground (z = " + num(b.position_m.z()) + " m)";
+    else if (!over_pad(g_, m_.destination, b.position_m.x(), b.position_m.y()))
+      why = "landing is not at the destination pad of " + cell_text(m_.destination);
+    if (!why.empty()) wp(n - 1, ViolationKind::landing, why, t_c[n - 1]);
+  }
+
+  double min_b = 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(w[i].battery - b_c[i]) > o_.battery_tol) {
+      wp(i, ViolationKind::battery_mismatch,
+         "battery " + num(w[i].battery) + " on arrival, the energy model gives " + num(b_c[i]),
+         t_c[i]);
+    }
+    if (std::abs(w[i].t_s - t_c[i]) > o_.time_rel_tol * (1.0 + std::abs(t_c[i]))) {
+      wp(i, ViolationKind::time_mismatch,
+         "t_s " + num(w[i].t_s) + " s, length/speed + recharge_s gives " + num(t_c[i]) + " s",
+         t_c[i]);
+    }
+    if (i > 0 && w[i].t_s < w[i - 1].t_s) {
+      wp(i, ViolationKind::time_order,
+         "t_s " + num(w[i].t_s) + " s is before the previous waypoint's " + num(w[i - 1].t_s) +
+             " s",
+         t_c[i]);
+    }
+    if (b_c[i] < uav.min_battery - o_.battery_tol) {
+      wp(i, ViolationKind::battery_below_min,
+         "battery " + num(b_c[i]) + " on arrival is below min_battery " + num(uav.min_battery),
+         t_c[i]);
+    }
+    min_b = std::min(min_b, b_c[i]);
+  }
+  check_summary(t_c[n - 1], distance_m, energy, min_b, recharges);
+
+  // 3. Space: every waypoint, then every segment's interior sampled at ≤ sample_step_m.
+  const auto vertical = [&](std::size_t i) {
+    return (w[i + 1].position_m.head<2>() - w[i].position_m.head<2>()).norm() <= tol;
+  };
+  const bool pad_exempt = !o_.check_pad_segment_coverage;
+  const bool first_pad_seg =
+      pad_exempt && n >= 2 && w[0].event == WaypointEvent::takeoff && vertical(0);
+  const bool last_pad_seg =
+      pad_exempt && n >= 2 && w[n - 1].event == WaypointEvent::land && vertical(n - 2);
+  std::vector<PointFailure> fails;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!after_from(t_c[i]) || !before_until(t_c[i])) continue;  // outside the time window
+    const Vec3& p = w[i].position_m;
+    const bool skip = (i == 0 && first_pad_seg) || (i + 1 == n && last_pad_seg);
+    fails.clear();
+    test_point(p, boxes_near(p, p), zones_near(p, p), skip, fails);
+    ++rep_.samples;
+    for (auto& f : fails) wp(i, f.kind, std::move(f.message), t_c[i]);
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Vec3& a = w[i].position_m;
+    const Vec3& b = w[i + 1].position_m;
+    if (!a.allFinite() || !b.allFinite()) continue;                      // reported at the waypoint
+    if (!after_from(leave_t[i]) || !before_until(t_c[i + 1])) continue;  // outside the window
+    const double len = (b - a).norm();
+    const auto parts = static_cast<long>(std::ceil(len / o_.sample_step_m));
+    if (parts <= 1) continue;  // no interior sample: both ends were tested above
+    const Vec3 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    const std::vector<int> boxes = boxes_near(lo, hi), zones = zones_near(lo, hi);
+    const bool skip = (i == 0 && first_pad_seg) || (i + 2 == n && last_pad_seg);
+    // First failing sample and count per kind (one violation per segment and kind).
+    std::map<ViolationKind, std::pair<Violation, int>> first;
+    for (long k = 1; k < parts; ++k) {
+      const double s = static_cast<double>(k) / static_cast<double>(parts);
+      const Vec3 p = a + s * (b - a);
+      fails.clear();
+      test_point(p, boxes, zones, skip, fails);
+      ++rep_.samples;
+      for (auto& f : fails) {
+        auto it = first.find(f.kind);
+        if (it == first.end()) {
+          Violation v = viol(f.kind, std::move(f.message));
+          v.segment_index = static_cast<int>(i);
+          v.position_m = p;
+          v.cell = macro_cell_at(g_, p.x(), p.y());
+          v.t_s = leave_t[i] + s * len / uav.speed_mps;
+          first.emplace(f.kind, std::pair<Violation, int>{std::move(v), 1});
+        } else {
+          ++it->second.second;
+        }
+      }
+    }
+    for (auto& [kind, vc] : first) {
+      vc.first.samples = vc.second;
+      vc.first.message += " (" + std::to_string(vc.second) + " of " + std::to_string(parts - 1) +
+                          " samples of the segment)";
+      add(std::move(vc.first));
+    }
+  }
+}
+
+}  // namespace uavplan::plan::detail
