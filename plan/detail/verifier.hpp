@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -73,6 +74,21 @@ class Verifier {
   std::vector<int> boxes_near(const Vec3& lo, const Vec3& hi) const;
   std::vector<int> zones_near(const Vec3& lo, const Vec3& hi) const;
   void check_trajectory();
+
+  /// The energy model's battery and time along the trajectory.
+  struct Recomputed {
+    std::vector<double> battery, t_s;              ///< on arrival at each waypoint
+    std::vector<double> leave_battery, leave_t_s;  ///< on leaving it (after a recharge there)
+    double distance_m{0.0};
+    double energy{0.0};
+    int recharges{0};
+  };
+  Recomputed recompute_battery_and_time();
+  void check_takeoff_and_landing(const Recomputed& rc);
+  void check_arrivals(const Recomputed& rc);
+  void check_space(const Recomputed& rc);
+  void check_segment_samples(std::size_t i, bool skip_coverage, double leave_t_s);
+  void add_at_waypoint(std::size_t i, ViolationKind k, std::string msg, double t_c);
 
   const mission::Mission& m_;
   const Plan& p_;

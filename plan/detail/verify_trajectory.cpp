@@ -88,115 +88,145 @@ std::vector<int> Verifier::zones_near(const Vec3& lo, const Vec3& hi) const {
   return zone_bins_.query(lo.x(), lo.y(), hi.x(), hi.y());
 }
 
+void Verifier::add_at_waypoint(std::size_t i, ViolationKind k, std::string msg, double t_c) {
+  const Waypoint& w = p_.trajectory[i];
+  Violation v = viol(k, std::move(msg));
+  v.waypoint_index = static_cast<int>(i);
+  v.position_m = w.position_m;
+  v.cell = macro_cell_at(g_, w.position_m.x(), w.position_m.y());
+  v.t_s = t_c;
+  add(std::move(v));
+}
+
 void Verifier::check_trajectory() {
-  const auto& w = p_.trajectory;
-  const std::size_t n = w.size();
+  const std::size_t n = p_.trajectory.size();
   if (n == 0) {
     add(viol(ViolationKind::takeoff, "the trajectory is empty (a full plan needs one)"));
     return;
   }
   rep_.segments = n - 1;
-  const double tol = o_.position_tol_m;
-  const auto wp = [&](std::size_t i, ViolationKind k, std::string msg, double t_c) {
-    Violation v = viol(k, std::move(msg));
-    v.waypoint_index = static_cast<int>(i);
-    v.position_m = w[i].position_m;
-    v.cell = macro_cell_at(g_, w[i].position_m.x(), w[i].position_m.y());
-    v.t_s = t_c;
-    add(std::move(v));
-  };
+  const Recomputed rc = recompute_battery_and_time();
+  check_takeoff_and_landing(rc);
+  check_arrivals(rc);
+  check_space(rc);
+}
 
-  // 1. Battery and time recomputed from the energy model, waypoint by waypoint.
+// 1. Battery and time recomputed from the energy model, waypoint by waypoint.
+Verifier::Recomputed Verifier::recompute_battery_and_time() {
+  const auto& w = p_.trajectory;
+  const std::size_t n = w.size();
   const auto& uav = m_.uav;
-  std::vector<double> b_c(n), t_c(n);
-  b_c[0] = 1.0;  // e(S) = E_max
-  t_c[0] = 0.0;
-  double distance_m = 0.0, energy = 0.0;
-  int recharges = 0;
-  std::vector<double> leave_t(n), leave_b(n);
+  Recomputed rc;
+  rc.battery.assign(n, 0.0);
+  rc.t_s.assign(n, 0.0);
+  rc.leave_battery.assign(n, 0.0);
+  rc.leave_t_s.assign(n, 0.0);
+  rc.battery[0] = 1.0;  // e(S) = E_max
+  rc.t_s[0] = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    leave_t[i] = t_c[i];
-    leave_b[i] = b_c[i];
+    rc.leave_t_s[i] = rc.t_s[i];
+    rc.leave_battery[i] = rc.battery[i];
     if (i > 0 && i + 1 < n &&
         (w[i].event == WaypointEvent::takeoff || w[i].event == WaypointEvent::land)) {
-      wp(i, ViolationKind::event,
-         std::string("event ") + to_string(w[i].event) +
-             " in the middle of the trajectory (only recharge is allowed there)",
-         t_c[i]);
+      add_at_waypoint(i, ViolationKind::event,
+                      std::string("event ") + to_string(w[i].event) +
+                          " in the middle of the trajectory (only recharge is allowed there)",
+                      rc.t_s[i]);
     }
     if (w[i].event == WaypointEvent::recharge) {
-      ++recharges;
+      ++rc.recharges;
       const auto c = macro_cell_at(g_, w[i].position_m.x(), w[i].position_m.y());
       if (!c || !is_ps(*c) || !over_pad(g_, *c, w[i].position_m.x(), w[i].position_m.y())) {
-        wp(i, ViolationKind::recharge_off_pad,
-           "recharge at " + point_text(w[i].position_m) + " is not over a power-station pad",
-           t_c[i]);
+        add_at_waypoint(
+            i, ViolationKind::recharge_off_pad,
+            "recharge at " + point_text(w[i].position_m) + " is not over a power-station pad",
+            rc.t_s[i]);
       }
       // Applied anyway, so that one misplaced recharge is one violation, not a cascade.
-      leave_b[i] = 1.0;
-      leave_t[i] += uav.recharge_s;
+      rc.leave_battery[i] = 1.0;
+      rc.leave_t_s[i] += uav.recharge_s;
     }
     if (i + 1 < n) {
       const Vec3& a = w[i].position_m;
       const Vec3& b = w[i + 1].position_m;
       const double len = (b - a).norm();
       const double e = segment_energy(a, b, uav.speed_mps, uav.climb_s_per_m, uav.endurance_s);
-      distance_m += len;
-      energy += e;
-      b_c[i + 1] = leave_b[i] - e;
-      t_c[i + 1] = leave_t[i] + len / uav.speed_mps;
+      rc.distance_m += len;
+      rc.energy += e;
+      rc.battery[i + 1] = rc.leave_battery[i] - e;
+      rc.t_s[i + 1] = rc.leave_t_s[i] + len / uav.speed_mps;
     }
   }
-  // 2. Take-off and landing (SPEC: on the ground at the start / destination pad).
-  {
-    const Waypoint& a = w.front();
-    std::string why;
-    if (a.event != WaypointEvent::takeoff)
-      why = "first waypoint's event is not takeoff";
-    else if (std::abs(a.position_m.z()) > tol)
-      why = "take-off is not on the ground (z = " + num(a.position_m.z()) + " m)";
-    else if (!over_pad(g_, m_.start, a.position_m.x(), a.position_m.y()))
-      why = "take-off is not at the start pad of " + cell_text(m_.start);
-    if (!why.empty()) wp(0, ViolationKind::takeoff, why, 0.0);
-    const Waypoint& b = w.back();
-    why.clear();
-    if (b.event != WaypointEvent::land)
-      why = "last waypoint's event is not land";
-    else if (std::abs(b.position_m.z()) > tol)
-      why = "landing is not on the ground (z = " + num(b.position_m.z()) + " m)";
-    else if (!over_pad(g_, m_.destination, b.position_m.x(), b.position_m.y()))
-      why = "landing is not at the destination pad of " + cell_text(m_.destination);
-    if (!why.empty()) wp(n - 1, ViolationKind::landing, why, t_c[n - 1]);
-  }
+  return rc;
+}
 
+// 2. Take-off and landing (SPEC: on the ground at the start / destination pad).
+void Verifier::check_takeoff_and_landing(const Recomputed& rc) {
+  const double tol = o_.position_tol_m;
+  const Waypoint& a = p_.trajectory.front();
+  std::string why;
+  if (a.event != WaypointEvent::takeoff)
+    why = "first waypoint's event is not takeoff";
+  else if (std::abs(a.position_m.z()) > tol)
+    why = "take-off is not on the ground (z = " + num(a.position_m.z()) + " m)";
+  else if (!over_pad(g_, m_.start, a.position_m.x(), a.position_m.y()))
+    why = "take-off is not at the start pad of " + cell_text(m_.start);
+  if (!why.empty()) add_at_waypoint(0, ViolationKind::takeoff, why, 0.0);
+  const std::size_t last = p_.trajectory.size() - 1;
+  const Waypoint& b = p_.trajectory.back();
+  why.clear();
+  if (b.event != WaypointEvent::land)
+    why = "last waypoint's event is not land";
+  else if (std::abs(b.position_m.z()) > tol)
+    why = "landing is not on the ground (z = " + num(b.position_m.z()) + " m)";
+  else if (!over_pad(g_, m_.destination, b.position_m.x(), b.position_m.y()))
+    why = "landing is not at the destination pad of " + cell_text(m_.destination);
+  if (!why.empty()) add_at_waypoint(last, ViolationKind::landing, why, rc.t_s[last]);
+}
+
+// The plan's battery and time at every waypoint against the recomputed ones, then the summary.
+void Verifier::check_arrivals(const Recomputed& rc) {
+  const auto& w = p_.trajectory;
+  const std::size_t n = w.size();
+  const auto& uav = m_.uav;
+  const std::vector<double>& b_c = rc.battery;
+  const std::vector<double>& t_c = rc.t_s;
   double min_b = 1.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (std::abs(w[i].battery - b_c[i]) > o_.battery_tol) {
-      wp(i, ViolationKind::battery_mismatch,
-         "battery " + num(w[i].battery) + " on arrival, the energy model gives " + num(b_c[i]),
-         t_c[i]);
+      add_at_waypoint(
+          i, ViolationKind::battery_mismatch,
+          "battery " + num(w[i].battery) + " on arrival, the energy model gives " + num(b_c[i]),
+          t_c[i]);
     }
     if (std::abs(w[i].t_s - t_c[i]) > o_.time_rel_tol * (1.0 + std::abs(t_c[i]))) {
-      wp(i, ViolationKind::time_mismatch,
-         "t_s " + num(w[i].t_s) + " s, length/speed + recharge_s gives " + num(t_c[i]) + " s",
-         t_c[i]);
+      add_at_waypoint(
+          i, ViolationKind::time_mismatch,
+          "t_s " + num(w[i].t_s) + " s, length/speed + recharge_s gives " + num(t_c[i]) + " s",
+          t_c[i]);
     }
     if (i > 0 && w[i].t_s < w[i - 1].t_s) {
-      wp(i, ViolationKind::time_order,
-         "t_s " + num(w[i].t_s) + " s is before the previous waypoint's " + num(w[i - 1].t_s) +
-             " s",
-         t_c[i]);
+      add_at_waypoint(i, ViolationKind::time_order,
+                      "t_s " + num(w[i].t_s) + " s is before the previous waypoint's " +
+                          num(w[i - 1].t_s) + " s",
+                      t_c[i]);
     }
     if (b_c[i] < uav.min_battery - o_.battery_tol) {
-      wp(i, ViolationKind::battery_below_min,
-         "battery " + num(b_c[i]) + " on arrival is below min_battery " + num(uav.min_battery),
-         t_c[i]);
+      add_at_waypoint(
+          i, ViolationKind::battery_below_min,
+          "battery " + num(b_c[i]) + " on arrival is below min_battery " + num(uav.min_battery),
+          t_c[i]);
     }
     min_b = std::min(min_b, b_c[i]);
   }
-  check_summary(t_c[n - 1], distance_m, energy, min_b, recharges);
+  check_summary(t_c[n - 1], rc.distance_m, rc.energy, min_b, rc.recharges);
+}
 
-  // 3. Space: every waypoint, then every segment's interior sampled at ≤ sample_step_m.
+// 3. Space: every waypoint, then every segment's interior sampled at ≤ sample_step_m.
+void Verifier::check_space(const Recomputed& rc) {
+  const auto& w = p_.trajectory;
+  const std::size_t n = w.size();
+  const double tol = o_.position_tol_m;
   const auto vertical = [&](std::size_t i) {
     return (w[i + 1].position_m.head<2>() - w[i].position_m.head<2>()).norm() <= tol;
   };
@@ -207,53 +237,62 @@ void Verifier::check_trajectory() {
       pad_exempt && n >= 2 && w[n - 1].event == WaypointEvent::land && vertical(n - 2);
   std::vector<PointFailure> fails;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!after_from(t_c[i]) || !before_until(t_c[i])) continue;  // outside the time window
+    if (!after_from(rc.t_s[i]) || !before_until(rc.t_s[i])) continue;  // outside the time window
     const Vec3& p = w[i].position_m;
     const bool skip = (i == 0 && first_pad_seg) || (i + 1 == n && last_pad_seg);
     fails.clear();
     test_point(p, boxes_near(p, p), zones_near(p, p), skip, fails);
     ++rep_.samples;
-    for (auto& f : fails) wp(i, f.kind, std::move(f.message), t_c[i]);
+    for (auto& f : fails) add_at_waypoint(i, f.kind, std::move(f.message), rc.t_s[i]);
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Vec3& a = w[i].position_m;
     const Vec3& b = w[i + 1].position_m;
-    if (!a.allFinite() || !b.allFinite()) continue;                      // reported at the waypoint
-    if (!after_from(leave_t[i]) || !before_until(t_c[i + 1])) continue;  // outside the window
-    const double len = (b - a).norm();
-    const auto parts = static_cast<long>(std::ceil(len / o_.sample_step_m));
-    if (parts <= 1) continue;  // no interior sample: both ends were tested above
-    const Vec3 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-    const std::vector<int> boxes = boxes_near(lo, hi), zones = zones_near(lo, hi);
+    if (!a.allFinite() || !b.allFinite()) continue;  // reported at the waypoint
+    if (!after_from(rc.leave_t_s[i]) || !before_until(rc.t_s[i + 1])) continue;  // outside
     const bool skip = (i == 0 && first_pad_seg) || (i + 2 == n && last_pad_seg);
-    // First failing sample and count per kind (one violation per segment and kind).
-    std::map<ViolationKind, std::pair<Violation, int>> first;
-    for (long k = 1; k < parts; ++k) {
-      const double s = static_cast<double>(k) / static_cast<double>(parts);
-      const Vec3 p = a + s * (b - a);
-      fails.clear();
-      test_point(p, boxes, zones, skip, fails);
-      ++rep_.samples;
-      for (auto& f : fails) {
-        auto it = first.find(f.kind);
-        if (it == first.end()) {
-          Violation v = viol(f.kind, std::move(f.message));
-          v.segment_index = static_cast<int>(i);
-          v.position_m = p;
-          v.cell = macro_cell_at(g_, p.x(), p.y());
-          v.t_s = leave_t[i] + s * len / uav.speed_mps;
-          first.emplace(f.kind, std::pair<Violation, int>{std::move(v), 1});
-        } else {
-          ++it->second.second;
-        }
+    check_segment_samples(i, skip, rc.leave_t_s[i]);
+  }
+}
+
+// The interior samples of segment i at ≤ sample_step_m; one violation per kind at its first
+// failing sample, with the count.
+void Verifier::check_segment_samples(std::size_t i, bool skip_coverage, double leave_t_s) {
+  const Vec3& a = p_.trajectory[i].position_m;
+  const Vec3& b = p_.trajectory[i + 1].position_m;
+  const double len = (b - a).norm();
+  const auto parts = static_cast<long>(std::ceil(len / o_.sample_step_m));
+  if (parts <= 1) return;  // no interior sample: both ends were tested as waypoints
+  const Vec3 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  const std::vector<int> boxes = boxes_near(lo, hi), zones = zones_near(lo, hi);
+  // First failing sample and count per kind (one violation per segment and kind).
+  std::map<ViolationKind, std::pair<Violation, int>> first;
+  std::vector<PointFailure> fails;
+  for (long k = 1; k < parts; ++k) {
+    const double s = static_cast<double>(k) / static_cast<double>(parts);
+    const Vec3 p = a + s * (b - a);
+    fails.clear();
+    test_point(p, boxes, zones, skip_coverage, fails);
+    ++rep_.samples;
+    for (auto& f : fails) {
+      auto it = first.find(f.kind);
+      if (it == first.end()) {
+        Violation v = viol(f.kind, std::move(f.message));
+        v.segment_index = static_cast<int>(i);
+        v.position_m = p;
+        v.cell = macro_cell_at(g_, p.x(), p.y());
+        v.t_s = leave_t_s + s * len / m_.uav.speed_mps;
+        first.emplace(f.kind, std::pair<Violation, int>{std::move(v), 1});
+      } else {
+        ++it->second.second;
       }
     }
-    for (auto& [kind, vc] : first) {
-      vc.first.samples = vc.second;
-      vc.first.message += " (" + std::to_string(vc.second) + " of " + std::to_string(parts - 1) +
-                          " samples of the segment)";
-      add(std::move(vc.first));
-    }
+  }
+  for (auto& [kind, vc] : first) {
+    vc.first.samples = vc.second;
+    vc.first.message += " (" + std::to_string(vc.second) + " of " + std::to_string(parts - 1) +
+                        " samples of the segment)";
+    add(std::move(vc.first));
   }
 }
 
