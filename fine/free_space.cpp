@@ -51,10 +51,11 @@ std::uint8_t FreeSpace::segment_reasons(const Eigen::Vector3d& a_W, const Eigen:
   // n intervals of ≤ max_step_m; samples t = i/n, i = 0..n.
   const auto n = static_cast<long>(std::max(1.0, std::ceil(length_m / max_step_m_)));
   const bool skip_coverage = covered_segment_fast(a_W, b_W);
-  const bool skip_clearance =
-      !world_.may_collide_aabb(a_W.cwiseMin(b_W), a_W.cwiseMax(b_W), safety_radius_m_);
   const bool skip_zones = world_.zones().empty();
-  std::uint8_t out = kFree;
+  // Clearance over the whole segment at once, exact (boxes and OctoMap voxels alike): a sample
+  // lattice would miss a box corner passed between two samples.
+  std::uint8_t out = world_.segment_collides(a_W, b_W, safety_radius_m_) ? kObstacle : kFree;
+  if (out != kFree && !all_reasons) return out;
   for (long i = 0; i <= n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n);
     const Eigen::Vector3d p = a_W + t * (b_W - a_W);
@@ -66,7 +67,6 @@ std::uint8_t FreeSpace::segment_reasons(const Eigen::Vector3d& a_W, const Eigen:
       if (no_fly_cell_[geometry::macro_index(g, *cell)] != 0) r |= kNoFlyCell;
       if (!skip_zones && world_.in_zone(p)) r |= kZone;
       if (!skip_coverage && !coverage_.covered(p)) r |= kUncovered;
-      if (!skip_clearance && world_.sphere_collides(p, safety_radius_m_)) r |= kObstacle;
     }
     out |= r;
     if (out != kFree && !all_reasons) return out;

@@ -5,11 +5,14 @@
 //
 // A point is free when it lies inside the area, its SNR (and SINR when set) is enough (paper
 // eqs. 1–2 via channel::CoverageField), it is outside every no-fly zone and no-fly cell, and no
-// obstacle is closer than safety_radius_m (geometry::World, FCL). A segment is free when every
-// sample at spacing ≤ max_step_m (endpoints included) is free. Two exact shortcuts keep that
-// fast without changing the answer: the SNR-only covered region of one station is a ball
-// (convex), so a segment whose ends are inside the same ball is covered throughout; and a
-// segment whose inflated bounding box meets no obstacle needs no clearance samples.
+// obstacle is closer than safety_radius_m (geometry::World, FCL). A segment is free when no point
+// of it is closer than safety_radius_m to an obstacle — exact, geometry::World::segment_collides
+// (analytic distance to boxes, an FCL capsule against the OctoMap) — and every sample at spacing
+// ≤ max_step_m (endpoints included) passes the other tests. Sampling leaves a gap only between
+// samples, at most max_step_m / 2 (1 m) from the nearest one: a coverage hole, a zone or a no-fly
+// cell met only there is missed (docs/fine.md). An exact shortcut keeps coverage fast without
+// changing the answer: the SNR-only covered region of one station is a ball (convex), so a
+// segment whose ends are inside the same ball is covered throughout.
 // Units: metres, world frame.
 #pragma once
 
@@ -49,10 +52,12 @@ class FreeSpace {
   std::uint8_t point_reasons(const Eigen::Vector3d& p_W) const;
   bool point_free(const Eigen::Vector3d& p_W) const { return point_reasons(p_W) == 0; }
 
-  /// True when every sample of [a_W, b_W] at spacing ≤ max_step_m (ends included) is free.
+  /// True when [a_W, b_W] keeps clear of every obstacle (exact) and every sample at spacing
+  /// ≤ max_step_m (ends included) is free.
   bool segment_free(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
-  /// OR of point_reasons over the same samples (0 = free); stops at the first blocked sample
-  /// unless all_reasons is true.
+  /// kObstacle when the segment comes too close to an obstacle, OR'ed with point_reasons of the
+  /// samples for the other reasons (0 = free); stops at the first blocked test unless
+  /// all_reasons is true.
   std::uint8_t segment_reasons(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                                bool all_reasons = false) const;
 

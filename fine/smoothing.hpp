@@ -1,8 +1,8 @@
 // fine/smoothing — turn a voxel path into a shorter piecewise-linear trajectory: greedy
 // shortcutting (drop waypoints while the straight segment stays free), then NLopt (derivative-free
 // LN_SBPLX) over the interior waypoint positions minimising SPEC energy, every candidate segment
-// checked with FreeSpace::segment_free (clearance + coverage + zones + no-fly cells, sampled at
-// ≤ 2 m): an infeasible candidate scores +inf, so the optimum kept is always a free trajectory.
+// checked with FreeSpace::segment_free (clearance exact; coverage, zones, no-fly cells sampled
+// at ≤ 2 m): an infeasible candidate scores +inf, so the optimum kept is always a free trajectory.
 // Endpoints are fixed; interior points stay inside `bounds_W` (a box: convex, so the segments do
 // too). NLopt's C++ API throws nlopt::roundoff_limited for results that are often usable: it is
 // caught, the best point kept and the fact reported.

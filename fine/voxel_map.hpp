@@ -2,7 +2,7 @@
 // with SPEC's no-fly rule per voxel centre (coverage by eqs. 1–2, no-fly zones and cells,
 // clearance), the reason it is blocked, and which of the six moves U D L R A W from each voxel
 // are flyable: a move is allowed when both voxel centres are free and the straight segment
-// between them is free (sampled at ≤ 2 m), so that every voxel path is a valid trajectory.
+// between them is free (FreeSpace::segment_free), so that every voxel path is a valid trajectory.
 // Moves across a face are stored too (segment into the neighbour cell free); whether the voxel
 // on the other side is free is in the neighbour's map — see entrances().
 // Take-off and landing: the vertical segment from the ground (z = 0) at a pad fine cell's centre

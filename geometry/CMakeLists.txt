@@ -1,4 +1,4 @@
-add_library(uavplan_geometry grid.cpp world.cpp)
+add_library(uavplan_geometry grid.cpp shapes.cpp world.cpp)
 add_library(uavplan::geometry ALIAS uavplan_geometry)
 target_include_directories(uavplan_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 # OctoMap and FCL stay private: no public header of this folder includes them.

@@ -25,6 +25,11 @@ inline double distance_to_box_m(const Box& b, const Eigen::Vector3d& p) {
   return d.norm();
 }
 
+/// Euclidean distance between the straight segment [p0, p1] and the box (0 when they meet): the
+/// exact minimum over the whole segment, not a sampled one. A degenerate segment (p0 == p1) is
+/// the point's distance_to_box_m.
+double segment_box_distance_m(const Box& b, const Eigen::Vector3d& p0, const Eigen::Vector3d& p1);
+
 /// True when p lies inside the zone's cylinder (boundary included).
 inline bool inside_zone(const NoFlyZone& z, const Eigen::Vector3d& p) {
   return p.z() <= z.top_m && (p.head<2>() - z.center_m).squaredNorm() <= z.radius_m * z.radius_m;

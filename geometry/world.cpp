@@ -2,10 +2,12 @@
 
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <octomap/OcTree.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -206,6 +208,55 @@ bool World::sphere_collides(const Eigen::Vector3d& p_W, double radius_m) const {
       return false;
     }
     if (hits(w.fcl_octree.get(), fcl::Transform3d::Identity())) return true;
+  }
+  return false;
+}
+
+bool World::segment_collides(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                             double radius_m) const {
+  if (!(radius_m >= 0.0) || !std::isfinite(radius_m)) {
+    throw std::invalid_argument("World::segment_collides: radius_m must be finite and >= 0");
+  }
+  // The ends by the point rule first, so that the two queries can never disagree about them.
+  if (sphere_collides(a_W, radius_m) || sphere_collides(b_W, radius_m)) return true;
+  const Impl& w = *impl_;
+  const double r = std::max(radius_m, 1e-9);  // as sphere_collides: r = 0 is the point itself
+  const Eigen::Vector3d lo = a_W.cwiseMin(b_W), hi = a_W.cwiseMax(b_W);
+  if (!w.boxes.empty()) {
+    int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+    w.cell_range(lo.x() - r, hi.x() + r, lo.y() - r, hi.y() + r, c0, c1, r0, r1);
+    for (int row = r0; row <= r1; ++row) {
+      for (int col = c0; col <= c1; ++col) {
+        for (std::size_t i : w.bins[macro_index(w.grid, {row, col})]) {
+          const Box& b = w.boxes[i];
+          if ((hi.array() < b.min_m.array() - r).any() ||
+              (lo.array() > b.max_m.array() + r).any()) {
+            continue;
+          }
+          // Touching counts, as in FCL's sphere–box test (squared distance ≤ r²).
+          if (segment_box_distance_m(b, a_W, b_W) <= r) return true;
+        }
+      }
+    }
+  }
+  if (w.fcl_octree && w.occupied_leaves > 0) {
+    if ((hi.array() < w.occ_lo.array() - r).any() || (lo.array() > w.occ_hi.array() + r).any()) {
+      return false;
+    }
+    const Eigen::Vector3d axis = b_W - a_W;
+    const double length_m = axis.norm();
+    if (!(length_m > 0.0)) return false;  // a point: its sphere was tested above
+    // FCL's capsule: radius r around the z axis from −lz/2 to lz/2 (plus the caps).
+    const fcl::Capsuled capsule(r, length_m);
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length_m)
+                      .toRotationMatrix();
+    tf.translation() = 0.5 * (a_W + b_W);
+    fcl::CollisionResultd result;
+    if (fcl::collide(&capsule, tf, w.fcl_octree.get(), fcl::Transform3d::Identity(),
+                     fcl::CollisionRequestd(), result) > 0) {
+      return true;
+    }
   }
   return false;
 }

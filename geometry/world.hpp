@@ -9,7 +9,10 @@
 // safety_radius_m" (2 m by default) unless the resolution is ≪ 2 m, and a 16 km area at 0.1 m
 // resolution exceeds OctoMap's 2^16 keys per axis. The file's tree is used in the frame it was
 // written in, which must be the world frame (corner of the area at the origin).
-// Clearance is FCL collide() of a sphere (FCL 0.7's octree distance() is wrong, fcl#639/#640).
+// Clearance of a point is FCL collide() of a sphere (FCL 0.7's octree distance() is wrong,
+// fcl#639/#640). Clearance of a straight segment is exact as well, not sampled: the analytic
+// segment–box distance (geometry/shapes.hpp) for boxes and FCL collide() of a capsule (the
+// segment as its axis, the radius as its radius) for OctoMap voxels.
 // OctoMap and FCL are private to this module: nothing here includes them.
 // Units: metres, world frame p_W.
 #pragma once
@@ -57,6 +60,12 @@ class World {
   bool clear(const Eigen::Vector3d& p_W, double radius_m) const {
     return !sphere_collides(p_W, radius_m);
   }
+  /// True when some point of the straight segment [a_W, b_W] is within radius_m of a box or an
+  /// occupied OctoMap voxel: exact (no sampling gap), ends included with the point rule of
+  /// sphere_collides(), so a segment whose end collides always collides. A degenerate segment
+  /// is its point. radius_m must be ≥ 0 (std::invalid_argument otherwise).
+  bool segment_collides(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                        double radius_m) const;
   /// Conservative broad phase: false guarantees that no point of the axis-aligned box
   /// [lo_W, hi_W] is within radius_m of an obstacle (true means: look closer).
   bool may_collide_aabb(const Eigen::Vector3d& lo_W, const Eigen::Vector3d& hi_W,

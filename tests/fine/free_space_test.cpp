@@ -1,13 +1,17 @@
-// The validity checker (fine/free_space.hpp): each no-fly reason on a hand-made point, and
-// segment_free against brute-force sampling of point_free (its fast paths must not change the
-// answer).
+// The validity checker (fine/free_space.hpp): each no-fly reason on a hand-made point, the exact
+// clearance of segments (a box corner passed between two samples), and segment_free against
+// brute force: sampled point_free for the sampled reasons plus the analytic segment–box distance
+// (its fast paths must not change the answer).
 #include "fine/free_space.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
+#include "geometry/shapes.hpp"
 #include "tests/fine/fixtures.hpp"
 
 namespace uavplan::fine {
@@ -62,7 +66,25 @@ TEST(FreeSpace, ThinWallBetweenFreeEndsBlocksTheSegment) {
   EXPECT_FALSE(s.segment_free(b, a));
 }
 
-TEST(FreeSpace, SegmentFreeEqualsSampledPointFree) {
+TEST(FreeSpace, CornerPassedBetweenTwoSamplesIsBlocked) {
+  // A horizontal segment passing the box's vertical edge (1010, 1010) diagonally at 1.8 m; its
+  // 2 m samples lie 1 m either side of the closest point, ≈ 2.06 m from the box. Free by
+  // sampling, but it comes closer than the 2 m safety radius.
+  mission::Mission m = open_mission();
+  m.obstacles = {geometry::Box{Eigen::Vector3d(1000, 1000, 0), Eigen::Vector3d(1010, 1010, 50)}};
+  const FreeSpace s = space_of(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(1, 1, 0).normalized();
+  const Eigen::Vector3d u = Eigen::Vector3d(1, -1, 0).normalized();
+  for (const double offset : {1.8, 2.1}) {
+    const Eigen::Vector3d c = Eigen::Vector3d(1010, 1010, 30) + offset * n;
+    const Eigen::Vector3d a = c - 11.0 * u, b = c + 11.0 * u;
+    for (int k = 0; k <= 11; ++k) ASSERT_TRUE(s.point_free(a + (k / 11.0) * (b - a))) << k;
+    EXPECT_EQ(s.segment_free(a, b), offset > 2.0) << offset;
+    EXPECT_EQ(s.segment_reasons(a, b, true), offset > 2.0 ? kFree : kObstacle) << offset;
+  }
+}
+
+TEST(FreeSpace, SegmentFreeIsExactClearanceAndSampledRest) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int world = 0; world < 4; ++world) {
@@ -81,23 +103,34 @@ TEST(FreeSpace, SegmentFreeEqualsSampledPointFree) {
     if (world % 2 == 1) m.radio.min_sinr_db = -3.0;  // SINR: no convex fast path
     m.no_fly_zones = {geometry::NoFlyZone{Eigen::Vector2d(1200, 1200), 80.0, 70.0}};
     const FreeSpace s = space_of(m);
-    int blocked = 0, total = 0;
+    mission::Mission no_boxes = m;
+    no_boxes.obstacles.clear();
+    const FreeSpace rest = space_of(no_boxes);  // every reason but clearance
+    int blocked = 0, total = 0, by_clearance_only = 0;
     for (int i = 0; i < 400; ++i) {
       const Eigen::Vector3d a(800 + 800 * u(rng), 800 + 800 * u(rng), 40 + 80 * u(rng));
       const Eigen::Vector3d b =
           a + Eigen::Vector3d(120 * (u(rng) - 0.5), 120 * (u(rng) - 0.5), 40 * (u(rng) - 0.5));
       const double len = (b - a).norm();
       const auto n = static_cast<long>(std::max(1.0, std::ceil(len / 2.0)));
-      bool brute = true;
-      for (long k = 0; k <= n && brute; ++k) {
-        brute = s.point_free(a + (static_cast<double>(k) / static_cast<double>(n)) * (b - a));
+      bool sampled = true;  // the other reasons, sampled
+      for (long k = 0; k <= n && sampled; ++k) {
+        sampled = rest.point_free(a + (static_cast<double>(k) / static_cast<double>(n)) * (b - a));
       }
+      double clearance_m = std::numeric_limits<double>::infinity();
+      for (const geometry::Box& box : m.obstacles) {
+        clearance_m = std::min(clearance_m, geometry::segment_box_distance_m(box, a, b));
+      }
+      if (std::abs(clearance_m - 2.0) < 1e-9) continue;  // a tie at the rim
+      const bool brute = sampled && clearance_m > 2.0;
       ASSERT_EQ(s.segment_free(a, b), brute) << "world " << world << " segment " << i;
       blocked += brute ? 0 : 1;
+      by_clearance_only += sampled && !brute ? 1 : 0;
       ++total;
     }
     EXPECT_GT(blocked, 10);  // the check is exercised both ways
     EXPECT_GT(total - blocked, 10);
+    EXPECT_GT(by_clearance_only, 5);
   }
 }
 
