@@ -9,10 +9,13 @@
 //    recharge flags only at power stations (start included); coarse-only plans: the paper's
 //    battery accounting (each macro move costs cell_m/(speed·endurance)) reproduced step by step;
 //  * trajectory: take-off on the ground at the start pad, landing on the ground at the destination
-//    pad; every waypoint and every segment sampled at ≤ sample_step_m inside the area and the
-//    altitude range, outside no-fly cells and zones, ≥ safety_radius_m from boxes and occupied
-//    OctoMap voxels, covered; battery and time recomputed from the energy model with recharges
-//    only over power-station pads; t_s non-decreasing; battery ≥ min_battery; summary consistent.
+//    pad; every segment ≥ safety_radius_m from boxes and occupied OctoMap voxels over its whole
+//    length (exact closest approach, not sampled); every waypoint and every segment sampled at
+//    ≤ sample_step_m inside the area and the altitude range, outside no-fly cells and zones,
+//    covered — sampling can miss a violation shorter than the step between two samples (every
+//    point is within sample_step_m / 2 of a tested one); battery and time recomputed from the
+//    energy model with recharges only over power-station pads; t_s non-decreasing;
+//    battery ≥ min_battery; summary consistent.
 // A plan that says feasible: false is not verified: the report holds one `infeasible` entry.
 #pragma once
 
@@ -68,7 +71,8 @@ struct Violation {
   std::optional<Eigen::Vector3d> position_m;
   std::optional<geometry::MacroCell> cell;
   std::optional<double> t_s;  ///< recomputed time at the place
-  int samples{0};  ///< sampled checks: how many samples of the segment fail (the first is shown)
+  int samples{0};  ///< sampled checks: how many samples of the segment fail (the first is shown);
+                   ///< 0 for the exact segment clearance
 };
 
 /// Sampling step and tolerances (docs/plan.md explains each choice).
@@ -99,7 +103,8 @@ struct VerifyReport {
   bool coarse_only{false};
   std::size_t waypoints{0};
   std::size_t segments{0};
-  std::size_t samples{0};  ///< points tested for bounds / zones / clearance / coverage
+  std::size_t samples{0};  ///< points tested for bounds / zones / coverage (and waypoints'
+                           ///< clearance); segment clearance is exact, not sampled
 
   bool ok() const { return violations.empty(); }
   std::size_t count(ViolationKind k) const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace uavplan::plan::detail {
 
@@ -51,6 +52,83 @@ double box_distance_m(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
     d2 += gap * gap;
   }
   return std::sqrt(d2);
+}
+
+namespace {
+
+/// Closest points of the segments p1 + s·(q1 − p1) and p2 + u·(q2 − p2), s, u ∈ [0, 1]: returns
+/// s and the distance. Either segment may be a point. (Clamped solution of the 2×2 normal
+/// equations, re-clamping the other parameter when one leaves [0, 1].)
+std::pair<double, double> closest_segment_segment(const Eigen::Vector3d& p1,
+                                                  const Eigen::Vector3d& q1,
+                                                  const Eigen::Vector3d& p2,
+                                                  const Eigen::Vector3d& q2) {
+  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  const auto clamp01 = [](double v) { return std::clamp(v, 0.0, 1.0); };
+  double s = 0.0, u = 0.0;
+  if (a == 0.0 && e == 0.0) {
+    // two points
+  } else if (a == 0.0) {
+    u = clamp01(f / e);
+  } else {
+    const double c = d1.dot(r);
+    if (e == 0.0) {
+      s = clamp01(-c / a);
+    } else {
+      const double bb = d1.dot(d2);
+      const double denom = a * e - bb * bb;  // ≥ 0; 0 when parallel (then any s: take 0)
+      s = denom > 0.0 ? clamp01((bb * f - c * e) / denom) : 0.0;
+      u = (bb * s + f) / e;
+      if (u < 0.0) {
+        u = 0.0;
+        s = clamp01(-c / a);
+      } else if (u > 1.0) {
+        u = 1.0;
+        s = clamp01((bb - c) / a);
+      }
+    }
+  }
+  return {s, ((p1 + s * d1) - (p2 + u * d2)).norm()};
+}
+
+}  // namespace
+
+Approach segment_box_approach(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                              const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  // 1. Slab clipping: the parameter range inside all three slabs lo_k ≤ a_k + t·d_k ≤ hi_k.
+  double t_in = 0.0, t_out = 1.0;
+  bool meets = true;
+  for (Eigen::Index k = 0; k < 3 && meets; ++k) {
+    if (d[k] == 0.0) {
+      meets = a[k] >= lo[k] && a[k] <= hi[k];
+      continue;
+    }
+    double t0 = (lo[k] - a[k]) / d[k], t1 = (hi[k] - a[k]) / d[k];
+    if (t0 > t1) std::swap(t0, t1);
+    t_in = std::max(t_in, t0);
+    t_out = std::min(t_out, t1);
+    meets = t_in <= t_out;
+  }
+  if (meets) return {0.0, t_in};
+  // 2. The ends, then the 12 edges (4 parallel to each axis k, at the other axes' lo/hi).
+  Approach best{box_distance_m(lo, hi, a), 0.0};
+  const double at_b = box_distance_m(lo, hi, b);
+  if (at_b < best.distance_m) best = {at_b, 1.0};
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    for (int corner = 0; corner < 4; ++corner) {
+      Eigen::Vector3d p = lo, q = hi;
+      p[i] = q[i] = (corner & 1) != 0 ? hi[i] : lo[i];
+      p[j] = q[j] = (corner & 2) != 0 ? hi[j] : lo[j];
+      p[k] = lo[k];
+      q[k] = hi[k];
+      const auto [s, dist] = closest_segment_segment(a, b, p, q);
+      if (dist < best.distance_m) best = {dist, s};
+    }
+  }
+  return best;
 }
 
 bool in_zone(const geometry::NoFlyZone& z, const Eigen::Vector3d& p) {

@@ -35,6 +35,19 @@ Link link_at(std::span<const channel::BaseStation> stations, const channel::Radi
 double box_distance_m(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                       const Eigen::Vector3d& p);
 
+/// Closest approach of the straight segment [a, b] to the axis-aligned box [lo, hi].
+struct Approach {
+  double distance_m{0.0};  ///< exact minimum over the whole segment (0 when it meets the box)
+  double t{0.0};           ///< where: the closest point is a + t·(b − a), t ∈ [0, 1]
+};
+
+/// Exact, not sampled, and written independently of geometry::segment_box_distance_m: 0 when
+/// the segment meets the box (slab clipping), otherwise the least of its two ends' box
+/// distances and its distances to the box's 12 edges. (A closest pair off every edge and end
+/// would put the segment parallel to a face, where an end or an edge crossing is as close.)
+Approach segment_box_approach(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                              const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
 /// True when p is inside the zone's cylinder: 0 ≤ z ≤ top_m and horizontal distance ≤ radius_m.
 bool in_zone(const geometry::NoFlyZone& z, const Eigen::Vector3d& p);
 

@@ -68,9 +68,10 @@ class Verifier {
   void check_summary(double time_s, double distance_m, double energy, double min_b, int recharges);
 
   // verify_trajectory.cpp
-  /// Every point test of SPEC "Models" at p. `skip_coverage` for exempted pad segments.
+  /// Every point test of SPEC "Models" at p (clearance only with `clearance`: segments get an
+  /// exact test of their own). `skip_coverage` for exempted pad segments.
   void test_point(const Vec3& p, const std::vector<int>& boxes, const std::vector<int>& zones,
-                  bool skip_coverage, std::vector<PointFailure>& out) const;
+                  bool skip_coverage, bool clearance, std::vector<PointFailure>& out) const;
   std::vector<int> boxes_near(const Vec3& lo, const Vec3& hi) const;
   std::vector<int> zones_near(const Vec3& lo, const Vec3& hi) const;
   void check_trajectory();
@@ -87,7 +88,9 @@ class Verifier {
   void check_takeoff_and_landing(const Recomputed& rc);
   void check_arrivals(const Recomputed& rc);
   void check_space(const Recomputed& rc);
-  void check_segment_samples(std::size_t i, bool skip_coverage, double leave_t_s);
+  void check_segment(std::size_t i, bool skip_coverage, double leave_t_s, bool ends_tested);
+  void check_segment_clearance(std::size_t i, const std::vector<int>& boxes, double leave_t_s,
+                               bool ends_tested, std::vector<Violation>& out) const;
   void add_at_waypoint(std::size_t i, ViolationKind k, std::string msg, double t_c);
 
   const mission::Mission& m_;

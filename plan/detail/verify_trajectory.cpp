@@ -12,7 +12,7 @@ namespace uavplan::plan::detail {
 using Vec3 = Eigen::Vector3d;
 
 void Verifier::test_point(const Vec3& p, const std::vector<int>& boxes,
-                          const std::vector<int>& zones, bool skip_coverage,
+                          const std::vector<int>& zones, bool skip_coverage, bool clearance,
                           std::vector<PointFailure>& out) const {
   const double tol = o_.position_tol_m;
   if (!p.allFinite()) {
@@ -41,7 +41,7 @@ void Verifier::test_point(const Vec3& p, const std::vector<int>& boxes,
     }
   }
   const auto too_close = [&](double d) { return d < r_ - tol || d <= 0.0; };
-  for (int i : boxes) {
+  for (int i : clearance ? boxes : std::vector<int>{}) {
     const auto& b = m_.obstacles[static_cast<std::size_t>(i)];
     const double d = box_distance_m(b.min_m, b.max_m, p);
     if (too_close(d)) {
@@ -52,7 +52,7 @@ void Verifier::test_point(const Vec3& p, const std::vector<int>& boxes,
       break;
     }
   }
-  if (octomap_) {
+  if (octomap_ && clearance) {
     const double d = octomap_->nearest_within(p, r_);
     if (too_close(d)) {
       out.push_back(
@@ -222,7 +222,8 @@ void Verifier::check_arrivals(const Recomputed& rc) {
   check_summary(t_c[n - 1], rc.distance_m, rc.energy, min_b, rc.recharges);
 }
 
-// 3. Space: every waypoint, then every segment's interior sampled at ≤ sample_step_m.
+// 3. Space: every waypoint, then every segment: clearance exactly, the rest at interior samples
+// ≤ sample_step_m apart.
 void Verifier::check_space(const Recomputed& rc) {
   const auto& w = p_.trajectory;
   const std::size_t n = w.size();
@@ -241,7 +242,7 @@ void Verifier::check_space(const Recomputed& rc) {
     const Vec3& p = w[i].position_m;
     const bool skip = (i == 0 && first_pad_seg) || (i + 1 == n && last_pad_seg);
     fails.clear();
-    test_point(p, boxes_near(p, p), zones_near(p, p), skip, fails);
+    test_point(p, boxes_near(p, p), zones_near(p, p), skip, true, fails);
     ++rep_.samples;
     for (auto& f : fails) add_at_waypoint(i, f.kind, std::move(f.message), rc.t_s[i]);
   }
@@ -251,28 +252,33 @@ void Verifier::check_space(const Recomputed& rc) {
     if (!a.allFinite() || !b.allFinite()) continue;  // reported at the waypoint
     if (!after_from(rc.leave_t_s[i]) || !before_until(rc.t_s[i + 1])) continue;  // outside
     const bool skip = (i == 0 && first_pad_seg) || (i + 2 == n && last_pad_seg);
-    check_segment_samples(i, skip, rc.leave_t_s[i]);
+    // Waypoint i+1 is tested whenever segment i is; waypoint i unless a recharge there
+    // straddles the window's start.
+    check_segment(i, skip, rc.leave_t_s[i], after_from(rc.t_s[i]) && before_until(rc.t_s[i]));
   }
 }
 
-// The interior samples of segment i at ≤ sample_step_m; one violation per kind at its first
-// failing sample, with the count.
-void Verifier::check_segment_samples(std::size_t i, bool skip_coverage, double leave_t_s) {
+// Segment i: exact clearance (check_segment_clearance), then the other tests at its interior
+// samples ≤ sample_step_m apart, one violation per kind at its first failing sample, with the
+// count. Reported in kind order.
+void Verifier::check_segment(std::size_t i, bool skip_coverage, double leave_t_s,
+                             bool ends_tested) {
   const Vec3& a = p_.trajectory[i].position_m;
   const Vec3& b = p_.trajectory[i + 1].position_m;
   const double len = (b - a).norm();
-  const auto parts = static_cast<long>(std::ceil(len / o_.sample_step_m));
-  if (parts <= 1) return;  // no interior sample: both ends were tested as waypoints
   const Vec3 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-  const std::vector<int> boxes = boxes_near(lo, hi), zones = zones_near(lo, hi);
+  std::vector<Violation> found;
+  check_segment_clearance(i, boxes_near(lo, hi), leave_t_s, ends_tested, found);
+  const auto parts = static_cast<long>(std::ceil(len / o_.sample_step_m));
   // First failing sample and count per kind (one violation per segment and kind).
   std::map<ViolationKind, std::pair<Violation, int>> first;
   std::vector<PointFailure> fails;
-  for (long k = 1; k < parts; ++k) {
+  const std::vector<int> zones = parts > 1 ? zones_near(lo, hi) : std::vector<int>{};
+  for (long k = 1; k < parts; ++k) {  // none when parts ≤ 1: both ends were tested as waypoints
     const double s = static_cast<double>(k) / static_cast<double>(parts);
     const Vec3 p = a + s * (b - a);
     fails.clear();
-    test_point(p, boxes, zones, skip_coverage, fails);
+    test_point(p, {}, zones, skip_coverage, false, fails);
     ++rep_.samples;
     for (auto& f : fails) {
       auto it = first.find(f.kind);
@@ -292,7 +298,61 @@ void Verifier::check_segment_samples(std::size_t i, bool skip_coverage, double l
     vc.first.samples = vc.second;
     vc.first.message += " (" + std::to_string(vc.second) + " of " + std::to_string(parts - 1) +
                         " samples of the segment)";
-    add(std::move(vc.first));
+    found.push_back(std::move(vc.first));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Violation& x, const Violation& y) { return x.kind < y.kind; });
+  for (Violation& v : found) add(std::move(v));
+}
+
+// Exact clearance of segment i to boxes and OctoMap voxels: its closest approach to each (own
+// segment–box distance, plan/detail/models.hpp), one violation per kind at the closest point. A
+// closest approach at a waypoint tested on its own (ends_tested: the first; always the last)
+// was reported there and is not repeated.
+void Verifier::check_segment_clearance(std::size_t i, const std::vector<int>& boxes,
+                                       double leave_t_s, bool ends_tested,
+                                       std::vector<Violation>& out) const {
+  const Vec3& a = p_.trajectory[i].position_m;
+  const Vec3& b = p_.trajectory[i + 1].position_m;
+  const double len = (b - a).norm();
+  const double tol = o_.position_tol_m;
+  const auto too_close = [&](const Approach& x) {
+    if (!(x.distance_m < r_ - tol || x.distance_m <= 0.0)) return false;
+    return !(x.t == 1.0 || (x.t == 0.0 && ends_tested));
+  };
+  const auto at = [&](ViolationKind k, const Approach& x, std::string msg) {
+    Violation v = viol(k, std::move(msg));
+    v.segment_index = static_cast<int>(i);
+    const Vec3 p = a + x.t * (b - a);
+    v.position_m = p;
+    v.cell = macro_cell_at(g_, p.x(), p.y());
+    v.t_s = leave_t_s + x.t * len / m_.uav.speed_mps;
+    out.push_back(std::move(v));
+  };
+  int closest_box = -1;
+  Approach box_best{r_, 0.0};
+  for (int k : boxes) {
+    const auto& box = m_.obstacles[static_cast<std::size_t>(k)];
+    const Approach x = segment_box_approach(box.min_m, box.max_m, a, b);
+    if (too_close(x) && (closest_box < 0 || x.distance_m < box_best.distance_m)) {
+      closest_box = k;
+      box_best = x;
+    }
+  }
+  if (closest_box >= 0) {
+    const auto& box = m_.obstacles[static_cast<std::size_t>(closest_box)];
+    at(ViolationKind::obstacle_clearance, box_best,
+       num(box_best.distance_m) + " m from obstacle box " + std::to_string(closest_box) + " " +
+           point_text(box.min_m) + "-" + point_text(box.max_m) + ", safety radius " + num(r_) +
+           " m (the segment's closest approach)");
+  }
+  if (octomap_) {
+    const Approach x = octomap_->segment_within(a, b, r_, o_.sample_step_m);
+    if (too_close(x)) {
+      at(ViolationKind::octomap_clearance, x,
+         num(x.distance_m) + " m from an occupied OctoMap voxel, safety radius " + num(r_) +
+             " m (the segment's closest approach)");
+    }
   }
 }
 

@@ -73,6 +73,62 @@ TEST(VerifyModels, BoxDistanceMatchesGeometry) {
   EXPECT_DOUBLE_EQ(box_distance_m({0, 0, 0}, {1, 1, 1}, {4, 5, 0.5}), 5.0);
 }
 
+TEST(VerifyModels, SegmentBoxApproachHandValues) {
+  const Eigen::Vector3d lo(0, 0, 0), hi(10, 10, 50);
+  // The 1.8 m corner pass: diagonally past the vertical edge (10, 10), closest at the middle.
+  const Eigen::Vector3d n = Eigen::Vector3d(1, 1, 0).normalized();
+  const Eigen::Vector3d u = Eigen::Vector3d(1, -1, 0).normalized();
+  const Eigen::Vector3d c = Eigen::Vector3d(10, 10, 30) + 1.8 * n;
+  const Approach corner = segment_box_approach(lo, hi, c - 11.0 * u, c + 11.0 * u);
+  EXPECT_NEAR(corner.distance_m, 1.8, 1e-12);
+  EXPECT_NEAR(corner.t, 0.5, 1e-12);
+  // Parallel to the face x = 10 at 3 m, over it: 3 m (at an end or an edge crossing).
+  EXPECT_DOUBLE_EQ(segment_box_approach(lo, hi, {13, 2, 5}, {13, 8, 45}).distance_m, 3.0);
+  // Parallel to the face but beyond its edge y = 0: the end nearest the edge, t = 1.
+  const Approach beyond = segment_box_approach(lo, hi, {13, -20, 5}, {13, -4, 5});
+  EXPECT_DOUBLE_EQ(beyond.distance_m, 5.0);
+  EXPECT_DOUBLE_EQ(beyond.t, 1.0);
+  // Through the box: 0, at the entry point (x = 0 of the way from x = −5 to 15: t = 0.25).
+  const Approach through = segment_box_approach(lo, hi, {-5, 5, 20}, {15, 5, 20});
+  EXPECT_DOUBLE_EQ(through.distance_m, 0.0);
+  EXPECT_DOUBLE_EQ(through.t, 0.25);
+  // An end inside: 0 at t = 0; both ends inside or on the surface: 0.
+  EXPECT_DOUBLE_EQ(segment_box_approach(lo, hi, {5, 5, 20}, {500, -300, 90}).distance_m, 0.0);
+  EXPECT_DOUBLE_EQ(segment_box_approach(lo, hi, {10, 0, 0}, {10, 10, 50}).distance_m, 0.0);
+  // A degenerate segment is its point (3-4-12 → 13 from the corner (10, 10, 50)).
+  EXPECT_DOUBLE_EQ(segment_box_approach(lo, hi, {13, 14, 62}, {13, 14, 62}).distance_m, 13.0);
+}
+
+TEST(VerifyModels, SegmentBoxApproachMatchesGeometryAndBruteForce) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int near = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d lo(40 * u(rng), 40 * u(rng), 40 * u(rng));
+    Eigen::Vector3d size(1 + 20 * u(rng), 1 + 20 * u(rng), 1 + 20 * u(rng));
+    if (i % 3 == 0) size[i % 9 / 3] = 0.0;  // a flat box
+    const geometry::Box b{lo, lo + size};
+    const Eigen::Vector3d p0(-20 + 100 * u(rng), -20 + 100 * u(rng), -20 + 100 * u(rng));
+    Eigen::Vector3d p1(-20 + 100 * u(rng), -20 + 100 * u(rng), -20 + 100 * u(rng));
+    if (i % 5 == 0) p1[i % 3] = p0[i % 3];  // parallel to a pair of faces
+    if (i % 7 == 0) p1 = p0;                // degenerate
+    const Approach mine = segment_box_approach(b.min_m, b.max_m, p0, p1);
+    // The oracle: geometry's independent implementation (piecewise-quadratic minimisation).
+    ASSERT_NEAR(mine.distance_m, geometry::segment_box_distance_m(b, p0, p1), 1e-9) << i;
+    // The reported place is where that distance is attained.
+    ASSERT_NEAR(box_distance_m(b.min_m, b.max_m, p0 + mine.t * (p1 - p0)), mine.distance_m, 1e-9);
+    // Brute force: 20 000 samples can only overestimate, by at most half a spacing.
+    double brute = box_distance_m(b.min_m, b.max_m, p0);
+    for (int k = 1; k <= 20000; ++k) {
+      brute = std::min(brute, box_distance_m(b.min_m, b.max_m, p0 + (k / 20000.0) * (p1 - p0)));
+    }
+    ASSERT_LE(mine.distance_m, brute + 1e-9) << i;
+    ASSERT_GE(mine.distance_m, brute - 0.5 * (p1 - p0).norm() / 20000 - 1e-9) << i;
+    near += mine.distance_m < 5.0 ? 1 : 0;
+  }
+  EXPECT_GT(near, 200);
+}
+
 TEST(VerifyModels, ZoneMatchesGeometry) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 100.0), r(0.0, 40.0);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <string>
 
 #include "channel/channel.hpp"
 #include "tests/plan/test_plans.hpp"
@@ -87,9 +88,34 @@ TEST(Verify, WaypointWithinSafetyRadiusOfObstacle) {
   const VerifyReport r = verify_plan(small_mission(), p);
   ASSERT_NE(first_of(r, ViolationKind::obstacle_clearance), nullptr) << kinds(r);
   EXPECT_THAT(first_of(r, ViolationKind::obstacle_clearance)->message, HasSubstr("1.5 m from"));
+  // Reported once, at the waypoint: both its segments come closest there.
+  EXPECT_EQ(r.count(ViolationKind::obstacle_clearance), 1u) << format_report(r);
   // 2.5 m: clear (only the geometry changed, so battery/time differ, but no clearance issue).
   p.trajectory[2].position_m = {150, 32.5, 10};
   EXPECT_EQ(verify_plan(small_mission(), p).count(ViolationKind::obstacle_clearance), 0u);
+}
+
+TEST(Verify, PolePassedAt1p8MetresBetweenTwoSamples) {
+  // Segment 1 runs (50, 50, 10) → (150, 50, 10); its 2 m samples sit at even x. A 0.2 m pole
+  // centred on x = 101, 1.8 m north of it: the nearest samples (x = 100, 102) are
+  // sqrt(0.9² + 1.8²) = 2.01 m away, the segment itself 1.8 m.
+  auto m = small_mission();
+  m.obstacles.push_back(geometry::Box{{100.9, 51.8, 0.0}, {101.1, 60.0, 30.0}});
+  const VerifyReport r = verify_plan(m, small_plan());
+  const Violation& v = only(r);
+  EXPECT_EQ(v.kind, ViolationKind::obstacle_clearance);
+  EXPECT_EQ(v.segment_index, 1);
+  EXPECT_EQ(v.samples, 0);
+  EXPECT_THAT(v.message, HasSubstr("1.8 m from obstacle box 1"));
+  ASSERT_TRUE(v.position_m.has_value());
+  EXPECT_NEAR(v.position_m->x(), 100.9, 1e-9);   // where the closest stretch begins
+  EXPECT_NEAR(*v.t_s, 1.0 + 50.9 / 10.0, 1e-9);  // leaves waypoint 1 at t = 1 s, 10 m/s
+  // 2.1 m north: clear.
+  m.obstacles.back() = geometry::Box{{100.9, 52.1, 0.0}, {101.1, 60.0, 30.0}};
+  EXPECT_TRUE(verify_plan(m, small_plan()).ok());
+  // Across the segment, both waypoints far: 0 m.
+  m.obstacles.back() = geometry::Box{{100.9, 45.0, 0.0}, {101.1, 55.0, 30.0}};
+  EXPECT_THAT(only(verify_plan(m, small_plan())).message, HasSubstr("0 m from obstacle box 1"));
 }
 
 TEST(Verify, WaypointMovedIntoCoverageHole) {
@@ -407,12 +433,28 @@ TEST(Verify, OctomapClearance) {
   const Violation& v = only(r);
   EXPECT_EQ(v.kind, ViolationKind::octomap_clearance);
   EXPECT_EQ(v.segment_index, 1);
-  // Samples x = 52, 54, …: within 2 m of [100, 101] in x only x = 100 (d = 1) and x = 102
-  // (d = sqrt(1 + 1) = 1.41): two samples; the first reported is at x = 100.
-  EXPECT_EQ(v.samples, 2);
+  // Exact, not sampled: the closest approach is 1 m, along x ∈ [100, 101].
+  EXPECT_EQ(v.samples, 0);
   ASSERT_TRUE(v.position_m.has_value());
-  EXPECT_NEAR(v.position_m->x(), 100.0, 1e-9);
+  EXPECT_GE(v.position_m->x(), 100.0 - 1e-9);
+  EXPECT_LE(v.position_m->x(), 101.0 + 1e-9);
+  EXPECT_NEAR(v.position_m->y(), 50.0, 1e-9);
   EXPECT_THAT(v.message, HasSubstr("1 m from an occupied OctoMap voxel"));
+  EXPECT_THAT(v.message, HasSubstr("closest approach"));
+  // A 0.1 m voxel passed between two 2 m samples: [100.9, 101]×[51.8, 51.9]×[10, 10.1] is
+  // 1.8 m from the segment, sqrt(0.9² + 1.8²) = 2.01 m from the nearest samples (x = 100, 102).
+  {
+    octomap::OcTree tree(0.1);
+    tree.updateNode(octomap::point3d(100.95f, 51.85f, 10.05f), true);
+    ASSERT_TRUE(tree.writeBinary((d / "thin.bt").string()));
+  }
+  m.octomap_path = d / "thin.bt";
+  const VerifyReport thin_report = verify_plan(m, small_plan());
+  const Violation& thin = only(thin_report);
+  EXPECT_EQ(thin.segment_index, 1);
+  EXPECT_THAT(thin.message, HasSubstr(" m from an occupied OctoMap voxel"));
+  // The leaf's faces come from float keys: 1.8 m within a few micrometres.
+  EXPECT_NEAR(std::stod(thin.message), 1.8, 1e-5) << thin.message;
   // An unreadable map is bad input (exit 2), not a violation.
   m.octomap_path = d / "missing.bt";
   EXPECT_THROW(verify_plan(m, small_plan()), mission::InputError);
