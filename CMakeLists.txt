@@ -10,6 +10,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(UAVPLAN_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(UAVPLAN_BENCH "Build the benchmark programs in bench/" ON)
 option(UAVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# Tests (tests/, GoogleTest) only when uavplan is the top-level project and BUILD_TESTING (CTest's
+# option, ON by default) is set; a project embedding uavplan gets the libraries alone.
+if(PROJECT_IS_TOP_LEVEL)
+  include(CTest)
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
@@ -19,19 +24,22 @@ if(UAVPLAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Layers, leaves first; dependencies point down this list only (see DESIGN.md).
+# The layer order, leaves first: an include may point down this list only, never into another
+# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it). util,
+# export and python are planned layers without a folder yet. UAVPLAN_LAYERS are the ones built.
+set(UAVPLAN_LAYER_ORDER
+    util channel geometry coarse mission fine plan export planner render app python)
 set(UAVPLAN_LAYERS channel geometry coarse mission fine plan planner render app)
 foreach(layer IN LISTS UAVPLAN_LAYERS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+  add_subdirectory(${layer})
 endforeach()
 
-enable_testing()
-add_subdirectory(tests)
+if(PROJECT_IS_TOP_LEVEL AND BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
 if(UAVPLAN_BENCH)
   add_subdirectory(bench)
 endif()
-if(UAVPLAN_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(UAVPLAN_FUZZ)
   add_subdirectory(fuzz)
 endif()

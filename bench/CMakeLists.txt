@@ -1,4 +1,5 @@
-# One program per claim; run them by hand or with scripts/bench.sh. Never part of ctest.
+# One program per claim, run by hand (each prints what it measures; docs/ give the commands and
+# figures). Never part of ctest.
 function(uavplan_add_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
@@ -7,8 +8,6 @@ function(uavplan_add_bench name)
   target_compile_definitions(${name} PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(layer IN LISTS UAVPLAN_LAYERS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+foreach(layer channel coarse fine geometry planner render)
+  add_subdirectory(${layer})
 endforeach()

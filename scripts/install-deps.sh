@@ -8,8 +8,8 @@ packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev clang-format
   # required by the paper's system (see README)
   liboctomap-dev libfcl-dev libeigen3-dev libnlopt-cxx-dev libgtest-dev libgmock-dev libosmesa6-dev
-  # JSON, CLI, PNG / 2D drawing, fonts for figure labels, benchmarks
-  nlohmann-json3-dev libcli11-dev libcairo2-dev libpng-dev fonts-dejavu-core libbenchmark-dev
+  # JSON, CLI, PNG / 2D drawing, fonts for figure labels
+  nlohmann-json3-dev libcli11-dev libcairo2-dev libpng-dev fonts-dejavu-core
   # OMPL: benchmarks only (its CMake config names these Boost libraries without depending on them)
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 )

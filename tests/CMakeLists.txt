@@ -18,9 +18,7 @@ function(uavplan_add_test name)
 endfunction()
 
 foreach(layer IN LISTS UAVPLAN_LAYERS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+  add_subdirectory(${layer})
 endforeach()
 
 # Style (DESIGN.md): every C++ file of ours matches .clang-format (Google, 100 columns). Runs when
