@@ -7,8 +7,8 @@ add_library(uavplan_render
   detail/scene.cpp)
 add_library(uavplan::render ALIAS uavplan_render)
 target_include_directories(uavplan_render PUBLIC ${PROJECT_SOURCE_DIR})
-# render.hpp includes mission/ and plan/plan.hpp (header-only value types): no uavplan::plan link.
+# render.hpp includes mission/ and plan/plan.hpp: both are linked PUBLIC.
 # Never OpenGL::GL / libGL: glvnd would take every gl call and render black (DEPENDENCIES.md).
 target_link_libraries(uavplan_render
-  PUBLIC uavplan::mission uavplan::geometry uavplan::channel
+  PUBLIC uavplan::mission uavplan::plan uavplan::geometry uavplan::channel
   PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO uavplan::octomap uavplan::warnings)

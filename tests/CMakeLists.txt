@@ -20,6 +20,7 @@ endfunction()
 foreach(layer IN LISTS UAVPLAN_LAYERS)
   add_subdirectory(${layer})
 endforeach()
+add_subdirectory(style)
 
 # Style (DESIGN.md): every C++ file of ours matches .clang-format (Google, 100 columns). Runs when
 # clang-format is installed (it is on this project's machines; install-deps.sh names it).
