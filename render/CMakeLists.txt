@@ -1,8 +1,14 @@
 add_library(uavplan_render
   colormap.cpp
-  figures.cpp
+  policy_map.cpp
+  convergence_plot.cpp
+  sweep_plot.cpp
+  battery_plot.cpp
+  coverage_map.cpp
+  render_all.cpp
   mission3d.cpp
   detail/canvas.cpp
+  detail/figure.cpp
   detail/gl_context.cpp
   detail/scene.cpp)
 add_library(uavplan::render ALIAS uavplan_render)

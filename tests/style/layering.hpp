@@ -14,9 +14,9 @@ namespace uavplan::style {
 
 /// One broken rule: where, and a message that names the file, the line and the rule.
 struct LayeringFinding {
-  std::string file;  ///< relative to the source root, e.g. "render/figures.cpp"
+  std::string file;  ///< relative to the source root, e.g. "render/policy_map.cpp"
   int line{0};
-  std::string message;  ///< "render/figures.cpp:12: includes plan/plan.hpp: ..."
+  std::string message;  ///< "render/render.hpp:27: includes plan/plan.hpp: ..."
 };
 
 /// Checks every *.hpp / *.cpp / *.h under root/<layer>/ for each layer of `order` (leaves first)

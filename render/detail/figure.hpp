@@ -1,0 +1,24 @@
+// render/detail/figure — what the 2D figures share: the scale of a figure against the 1000 × 750
+// design size, the standard axes box and printf-style number text.
+#pragma once
+
+#include <string>
+
+#include "render/detail/canvas.hpp"
+#include "render/render.hpp"
+
+namespace uavplan::render::detail {
+
+/// Scale of the figure's fonts and margins: 1 at 1000 × 750 px.
+double fig_scale(const FigureOptions& o);
+
+/// Standard axes box: room for tick labels and axis labels left/bottom, title on top.
+Axes standard_axes(const FigureOptions& o, double right_extra = 0.0);
+
+/// Dark grey of titles, labels and tick text.
+inline const Color kText{0.1, 0.1, 0.1, 1};
+
+/// printf(f, v) as a string (up to 95 characters).
+std::string fmt(const char* f, double v);
+
+}  // namespace uavplan::render::detail
