@@ -8,6 +8,7 @@ add_library(uavplan_render
   render_all.cpp
   mission3d.cpp
   detail/canvas.cpp
+  detail/contour.cpp
   detail/figure.cpp
   detail/gl_context.cpp
   detail/scene.cpp)

@@ -12,6 +12,7 @@
 
 #include "channel/channel.hpp"
 #include "render/detail/canvas.hpp"
+#include "render/detail/contour.hpp"
 #include "render/detail/figure.hpp"
 #include "render/render.hpp"
 
@@ -117,58 +118,9 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   {
     auto X = [&](double i) { return a.left + (i + 0.5) * (a.right - a.left) / nx; };
     auto Y = [&](double j) { return a.top + (j + 0.5) * (a.bottom - a.top) / ny; };
-    for (int j = 0; j + 1 < ny; ++j) {
-      for (int i = 0; i + 1 < nx; ++i) {
-        auto at = [&](int di, int dj) {
-          return cov[static_cast<std::size_t>(j + dj) * nx + i + di] != 0;
-        };
-        const int code =
-            (at(0, 0) ? 1 : 0) | (at(1, 0) ? 2 : 0) | (at(1, 1) ? 4 : 0) | (at(0, 1) ? 8 : 0);
-        if (code == 0 || code == 15) continue;
-        // Edge midpoints: top (0), right (1), bottom (2), left (3).
-        const double ex[4] = {X(i + 0.5), X(i + 1), X(i + 0.5), X(i)};
-        const double ey[4] = {Y(j), Y(j + 0.5), Y(j + 1), Y(j + 0.5)};
-        auto seg = [&](int e0, int e1) {
-          cairo_move_to(cr, ex[e0], ey[e0]);
-          cairo_line_to(cr, ex[e1], ey[e1]);
-        };
-        switch (code) {
-          case 1:
-          case 14:
-            seg(3, 0);
-            break;
-          case 2:
-          case 13:
-            seg(0, 1);
-            break;
-          case 3:
-          case 12:
-            seg(3, 1);
-            break;
-          case 4:
-          case 11:
-            seg(1, 2);
-            break;
-          case 6:
-          case 9:
-            seg(0, 2);
-            break;
-          case 7:
-          case 8:
-            seg(3, 2);
-            break;
-          case 5:
-            seg(3, 0);
-            seg(1, 2);
-            break;
-          case 10:
-            seg(0, 1);
-            seg(3, 2);
-            break;
-          default:
-            break;
-        }
-      }
+    for (const detail::ContourSegment& e : detail::marching_squares(cov, nx, ny)) {
+      cairo_move_to(cr, X(e.x0), Y(e.y0));
+      cairo_line_to(cr, X(e.x1), Y(e.y1));
     }
     c.set_color({1, 1, 1, 0.95});
     cairo_set_line_width(cr, 1.6 * std::max(1.0, s));
