@@ -1,6 +1,7 @@
 // Convergence of coarse Q-learning (paper Fig. 3): render_convergence.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -20,17 +21,10 @@ using detail::LegendEntry;
 using detail::LegendKind;
 using detail::standard_axes;
 
-void render_convergence(std::span<const double> deltas,
-                        std::optional<std::int64_t> convergence_episode, const FigureOptions& o,
-                        const std::filesystem::path& png) {
-  detail::check_size(o.width_px, o.height_px, "render_convergence");
-  if (deltas.empty()) throw std::invalid_argument("render_convergence: no episodes");
-  const double s = fig_scale(o);
-  Canvas c(o.width_px, o.height_px);
-  c.fill_background({1, 1, 1, 1});
-  cairo_t* cr = c.cr();
-  Axes a = standard_axes(o);
-  const auto n = static_cast<double>(deltas.size());
+namespace {
+
+/// Log-scale y limits (whole decades) and ticks (at most ~8) for the positive finite deltas.
+void convergence_axes(std::span<const double> deltas, Axes& a, std::vector<double>& yticks) {
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (double d : deltas) {
     if (d > 0 && std::isfinite(d)) {
@@ -47,80 +41,81 @@ void render_convergence(std::span<const double> deltas,
   a.ymax = std::pow(10.0, std::ceil(std::log10(hi) + 1e-12));
   if (a.ymax <= a.ymin) a.ymax = a.ymin * 10;
   a.xmin = 0;
-  a.xmax = n;
-  std::vector<double> yt;
+  a.xmax = static_cast<double>(deltas.size());
   const double decades = std::log10(a.ymax / a.ymin);
   const int every = std::max(1, static_cast<int>(std::ceil(decades / 8.0)));
   for (double e = std::log10(a.ymin); e <= std::log10(a.ymax) + 1e-9; e += every) {
-    yt.push_back(std::pow(10.0, e));
+    yticks.push_back(std::pow(10.0, e));
   }
-  a.decorate(c, "episode", "largest |ΔQ| in the episode", detail::nice_ticks(0, n, 6), yt);
+}
 
-  cairo_save(cr);
+/// More episodes than pixel columns: per column the min–max band of its bucket of episodes and
+/// a line through the buckets' medians.
+void draw_bands(const Canvas& c, const Axes& a, std::span<const double> deltas, int columns,
+                const Color& color, const std::function<double(double)>& value) {
+  const auto n = static_cast<double>(deltas.size());
+  std::vector<detail::Point> med(static_cast<std::size_t>(columns));
+  std::vector<double> bucket;
+  for (int k = 0; k < columns; ++k) {
+    const auto i0 = static_cast<std::size_t>(k * n / columns);
+    const auto i1 = std::max(i0 + 1, static_cast<std::size_t>((k + 1) * n / columns));
+    bucket.assign(deltas.begin() + static_cast<std::ptrdiff_t>(i0),
+                  deltas.begin() + static_cast<std::ptrdiff_t>(std::min(i1, deltas.size())));
+    for (auto& v : bucket) v = value(v);
+    std::sort(bucket.begin(), bucket.end());
+    const double x = a.left + k + 0.5;
+    c.line(x, a.py(bucket.front()), x, a.py(bucket.back()));
+    med[static_cast<std::size_t>(k)] = {x, a.py(bucket[bucket.size() / 2])};
+  }
+  c.stroke(color.with_alpha(0.28), 1.0);
+  c.polyline(med);
+  c.stroke(color, 1.6);
+}
+
+}  // namespace
+
+void render_convergence(std::span<const double> deltas,
+                        std::optional<std::int64_t> convergence_episode, const FigureOptions& o,
+                        const std::filesystem::path& png) {
+  detail::check_size(o.width_px, o.height_px, "render_convergence");
+  if (deltas.empty()) throw std::invalid_argument("render_convergence: no episodes");
+  const double s = fig_scale(o);
+  Canvas c(o.width_px, o.height_px);
+  c.fill_background(o.palette.paper);
+  Axes a = standard_axes(o);
+  std::vector<double> yt;
+  convergence_axes(deltas, a, yt);
+  a.decorate(c, "episode", "largest |ΔQ| in the episode",
+             detail::nice_ticks(0, static_cast<double>(deltas.size()), 6), yt);
+
+  cairo_save(c.cr());
   a.clip(c);
   const Color blue = detail::tab10(0);
   const int columns = static_cast<int>(a.right - a.left);
+  const bool banded = deltas.size() > static_cast<std::size_t>(columns);
   auto value = [&](double d) { return d > 0 && std::isfinite(d) ? d : a.ymin; };
-  if (deltas.size() <= static_cast<std::size_t>(columns)) {
+  if (!banded) {
+    std::vector<detail::Point> pts;
     for (std::size_t i = 0; i < deltas.size(); ++i) {
-      const double x = a.px(static_cast<double>(i) + 0.5), y = a.py(value(deltas[i]));
-      if (i == 0)
-        cairo_move_to(cr, x, y);
-      else
-        cairo_line_to(cr, x, y);
+      pts.push_back({a.px(static_cast<double>(i) + 0.5), a.py(value(deltas[i]))});
     }
-    c.set_color(blue);
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
+    c.polyline(pts);
+    c.stroke(blue, 1.5);
   } else {
-    // One pixel column per bucket of episodes: the min–max band and the bucket's median.
-    std::vector<double> med(static_cast<std::size_t>(columns));
-    std::vector<double> bucket;
-    for (int k = 0; k < columns; ++k) {
-      const auto i0 = static_cast<std::size_t>(k * n / columns);
-      const auto i1 = std::max(i0 + 1, static_cast<std::size_t>((k + 1) * n / columns));
-      bucket.assign(deltas.begin() + static_cast<std::ptrdiff_t>(i0),
-                    deltas.begin() + static_cast<std::ptrdiff_t>(std::min(i1, deltas.size())));
-      for (auto& v : bucket) v = value(v);
-      std::sort(bucket.begin(), bucket.end());
-      const double x = a.left + k + 0.5;
-      cairo_move_to(cr, x, a.py(bucket.front()));
-      cairo_line_to(cr, x, a.py(bucket.back()));
-      med[static_cast<std::size_t>(k)] = bucket[bucket.size() / 2];
-    }
-    c.set_color(blue.with_alpha(0.28));
-    cairo_set_line_width(cr, 1.0);
-    cairo_stroke(cr);
-    for (int k = 0; k < columns; ++k) {
-      const double x = a.left + k + 0.5, y = a.py(med[static_cast<std::size_t>(k)]);
-      if (k == 0)
-        cairo_move_to(cr, x, y);
-      else
-        cairo_line_to(cr, x, y);
-    }
-    c.set_color(blue);
-    cairo_set_line_width(cr, 1.6);
-    cairo_stroke(cr);
+    draw_bands(c, a, deltas, columns, blue, value);
   }
   if (convergence_episode) {
     const double x = a.px(static_cast<double>(*convergence_episode));
-    const double dash[] = {6.0, 4.0};
-    cairo_set_dash(cr, dash, 2, 0);
-    cairo_move_to(cr, x, a.top);
-    cairo_line_to(cr, x, a.bottom);
-    c.set_color(detail::tab10(3));
-    cairo_set_line_width(cr, 1.8);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    c.dash(6.0, 4.0);
+    c.line(x, a.top, x, a.bottom);
+    c.stroke(detail::tab10(3), 1.8);
+    c.solid();
   }
-  cairo_restore(cr);
+  cairo_restore(c.cr());
 
   std::vector<LegendEntry> e{
-      {deltas.size() > static_cast<std::size_t>(columns) ? "median per pixel column (band: min–max)"
-                                                         : "largest |ΔQ| per episode",
-       blue,
-       deltas.size() > static_cast<std::size_t>(columns) ? LegendKind::band_line
-                                                         : LegendKind::line}};
+      {banded ? "median per pixel column (band: min–max)" : "largest |ΔQ| per episode", blue,
+       banded ? LegendKind::band_line : LegendKind::line}};
   if (convergence_episode) {
     e.push_back({"converged at episode " + std::to_string(*convergence_episode), detail::tab10(3),
                  LegendKind::dashed_line});

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -37,6 +36,142 @@ Eigen::Vector2d coverage_map_px(const mission::Mission& m, const FigureOptions& 
   return {box_l + p_W.x() * scale, box_t + (H - p_W.y()) * scale};
 }
 
+namespace {
+
+/// Best SNR and coverage on an nx × ny raster of the area at one altitude, one sample at the
+/// centre of each raster cell, row 0 at the north edge.
+struct SnrRaster {
+  int nx{0}, ny{0};
+  std::vector<double> snr_db;
+  std::vector<std::uint8_t> covered;
+  double max_db{-1e300};
+};
+
+SnrRaster snr_raster(const mission::Mission& m, double altitude_m, int nx, int ny) {
+  const channel::CoverageField field(m.base_stations, m.radio);
+  const double W = m.grid.width_m(), H = m.grid.height_m();
+  SnrRaster r;
+  r.nx = nx;
+  r.ny = ny;
+  r.snr_db.resize(static_cast<std::size_t>(nx) * ny);
+  r.covered.resize(r.snr_db.size());
+  for (int j = 0; j < ny; ++j) {
+    const double y = H - (j + 0.5) * H / ny;  // image row 0 = north edge
+    for (int i = 0; i < nx; ++i) {
+      const Eigen::Vector3d q((i + 0.5) * W / nx, y, altitude_m);
+      const auto k = static_cast<std::size_t>(j) * nx + i;
+      r.snr_db[k] = field.best_snr_db(q);
+      r.covered[k] = field.covered(q) ? 1 : 0;
+      r.max_db = std::max(r.max_db, r.snr_db[k]);
+    }
+  }
+  return r;
+}
+
+/// The raster as an image stretched over the map box: viridis of the SNR between vmin and
+/// vmax, uncovered cells dimmed toward the palette's grey.
+void paint_raster(const Canvas& c, const Axes& a, const SnrRaster& r, double vmin, double vmax,
+                  const Palette& p) {
+  std::vector<std::uint32_t> rgb(r.snr_db.size());
+  for (std::size_t k = 0; k < rgb.size(); ++k) {
+    Rgb8 col = viridis((r.snr_db[k] - vmin) / (vmax - vmin));
+    if (!r.covered[k]) {
+      col = {static_cast<std::uint8_t>((col.r + 2 * p.uncovered.r) / 3),
+             static_cast<std::uint8_t>((col.g + 2 * p.uncovered.g) / 3),
+             static_cast<std::uint8_t>((col.b + 2 * p.uncovered.b) / 3)};
+    }
+    rgb[k] = (static_cast<std::uint32_t>(col.r) << 16) | (static_cast<std::uint32_t>(col.g) << 8) |
+             col.b;
+  }
+  c.image(rgb, r.nx, r.ny, a.left, a.top, a.right - a.left, a.bottom - a.top);
+}
+
+/// Everything drawn over the heat map, inside the map box (world metres → pixels by scale).
+struct MapOverlay {
+  const mission::Mission& m;
+  const Palette& p;
+  const Canvas& c;
+  const Axes& a;
+  double scale, s;
+  double x(double x_m) const { return a.left + x_m * scale; }
+  double y(double y_m) const { return a.bottom - y_m * scale; }
+
+  /// The coverage boundary: marching squares on the covered mask, one segment per crossing
+  /// raster square, at the samples' pixel centres.
+  void contour(const SnrRaster& r) const {
+    auto X = [&](double i) { return a.left + (i + 0.5) * (a.right - a.left) / r.nx; };
+    auto Y = [&](double j) { return a.top + (j + 0.5) * (a.bottom - a.top) / r.ny; };
+    for (const detail::ContourSegment& e : detail::marching_squares(r.covered, r.nx, r.ny)) {
+      c.line(X(e.x0), Y(e.y0), X(e.x1), Y(e.y1));
+    }
+    c.stroke(p.contour, 1.6 * std::max(1.0, s));
+  }
+
+  void macro_grid() const {
+    for (int row = 0; row <= m.grid.rows; ++row) {
+      const double yy = a.bottom - row * m.grid.cell_m * scale;
+      c.line(a.left, yy, a.right, yy);
+    }
+    for (int col = 0; col <= m.grid.cols; ++col) {
+      const double xx = a.left + col * m.grid.cell_m * scale;
+      c.line(xx, a.top, xx, a.bottom);
+    }
+    c.stroke(p.macro_grid, 1.0);
+  }
+
+  /// No-fly cells (translucent red squares) and zones (translucent red discs), outlined.
+  void no_fly() const {
+    const Color nf = Color::of(p.no_fly);
+    for (const auto& cell : m.no_fly_cells) {
+      const double sz = m.grid.cell_m * scale;
+      c.rect(a.left + cell.col * m.grid.cell_m * scale,
+             a.bottom - cell.row * m.grid.cell_m * scale - sz, sz, sz);
+      c.fill_and_stroke(nf.with_alpha(0.45), nf, 1.5);
+    }
+    for (const auto& z : m.no_fly_zones) {
+      c.circle(x(z.center_m.x()), y(z.center_m.y()), z.radius_m * scale);
+      c.fill_and_stroke(nf.with_alpha(0.35), nf, 1.8);
+    }
+  }
+
+  /// Power stations (the start too) as green squares, the destination as a gold diamond.
+  void pads() const {
+    std::vector<geometry::MacroCell> ps = m.power_stations;
+    ps.push_back(m.start);
+    for (const auto& cell : ps) {
+      const Eigen::Vector2d q = geometry::macro_center_W(m.grid, cell);
+      const double r = std::max(3.0, 0.18 * m.grid.cell_m * scale);
+      c.rect(x(q.x()) - r, y(q.y()) - r, 2 * r, 2 * r);
+      c.fill_and_stroke(Color::of(p.power_station), p.paper, 1.2);
+    }
+    const Eigen::Vector2d q = geometry::macro_center_W(m.grid, m.destination);
+    const double xx = x(q.x()), yy = y(q.y());
+    const double r = std::max(4.0, 0.3 * m.grid.cell_m * scale);
+    c.polygon({{xx, yy - r}, {xx + r, yy}, {xx, yy + r}, {xx - r, yy}});
+    c.fill_and_stroke(Color::of(p.destination), p.text, 1.2);
+  }
+
+  /// Base stations: light triangles (ground) and purple diamonds (aerial) with their ids.
+  void stations() const {
+    c.font(12.0 * s, true);
+    for (const auto& st : m.base_stations) {
+      const double xx = x(st.position_m.x()), yy = y(st.position_m.y());
+      const double r = 8.0 * s;
+      const bool ground = st.type == channel::StationType::ground;
+      if (ground) {
+        c.polygon({{xx, yy - r}, {xx + 0.87 * r, yy + 0.5 * r}, {xx - 0.87 * r, yy + 0.5 * r}});
+      } else {
+        c.polygon({{xx, yy - r}, {xx + 0.75 * r, yy}, {xx, yy + r}, {xx - 0.75 * r, yy}});
+      }
+      c.fill_and_stroke(ground ? p.paper : Color::of(p.aerial), p.ink, 1.4);
+      c.set_color(p.paper);
+      c.text(st.id, xx + r + 3, yy - 2, 0.0, 1.0);
+    }
+  }
+};
+
+}  // namespace
+
 void render_coverage_map(const mission::Mission& m, double altitude_m, const FigureOptions& o,
                          const std::filesystem::path& png) {
   detail::check_size(o.width_px, o.height_px, "render_coverage_map");
@@ -47,8 +182,7 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   const Palette& p = o.palette;
   const double s = fig_scale(o);
   Canvas c(o.width_px, o.height_px);
-  c.fill_background({1, 1, 1, 1});
-  cairo_t* cr = c.cr();
+  c.fill_background(p.paper);
   const double W = m.grid.width_m(), H = m.grid.height_m();
   const Eigen::Vector2d corner_nw = coverage_map_px(m, o, {0.0, H});
   const Eigen::Vector2d corner_se = coverage_map_px(m, o, {W, 0.0});
@@ -64,182 +198,45 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   a.ymax = H / 1000.0;
 
   // Raster of the best SNR, one sample per output pixel (capped), at the sample centre.
-  const channel::CoverageField field(m.base_stations, m.radio);
-  const int nx = std::clamp(static_cast<int>(a.right - a.left), 2, 1200);
-  const int ny = std::clamp(static_cast<int>(a.bottom - a.top), 2, 1200);
-  std::vector<double> snr(static_cast<std::size_t>(nx) * ny);
-  std::vector<std::uint8_t> cov(snr.size());
-  double vmax = -1e300;
-  for (int j = 0; j < ny; ++j) {
-    const double y = H - (j + 0.5) * H / ny;  // image row 0 = north edge
-    for (int i = 0; i < nx; ++i) {
-      const Eigen::Vector3d q((i + 0.5) * W / nx, y, altitude_m);
-      const auto k = static_cast<std::size_t>(j) * nx + i;
-      snr[k] = field.best_snr_db(q);
-      cov[k] = field.covered(q) ? 1 : 0;
-      vmax = std::max(vmax, snr[k]);
-    }
-  }
+  const SnrRaster raster =
+      snr_raster(m, altitude_m, std::clamp(static_cast<int>(a.right - a.left), 2, 1200),
+                 std::clamp(static_cast<int>(a.bottom - a.top), 2, 1200));
   const double thr = m.radio.min_snr_db;
   const double vmin = std::floor((thr - 20.0) / 5.0) * 5.0;
-  vmax = std::max(vmin + 10.0, std::ceil(std::min(vmax, thr + 60.0) / 5.0) * 5.0);
-  auto cmap = [&](double t) { return viridis(t); };
-  {
-    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, nx, ny);
-    unsigned char* data = cairo_image_surface_get_data(img);
-    const int stride = cairo_image_surface_get_stride(img);
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const auto k = static_cast<std::size_t>(j) * nx + i;
-        Rgb8 col = cmap((snr[k] - vmin) / (vmax - vmin));
-        if (!cov[k]) {  // uncovered: dimmed toward grey
-          col = {static_cast<std::uint8_t>((col.r + 2 * 200) / 3),
-                 static_cast<std::uint8_t>((col.g + 2 * 200) / 3),
-                 static_cast<std::uint8_t>((col.b + 2 * 200) / 3)};
-        }
-        const std::uint32_t w = (static_cast<std::uint32_t>(col.r) << 16) |
-                                (static_cast<std::uint32_t>(col.g) << 8) | col.b;
-        std::memcpy(data + static_cast<std::ptrdiff_t>(j) * stride + 4 * i, &w, 4);
-      }
-    }
-    cairo_surface_mark_dirty(img);
-    cairo_save(cr);
-    cairo_translate(cr, a.left, a.top);
-    cairo_scale(cr, (a.right - a.left) / nx, (a.bottom - a.top) / ny);
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-    cairo_paint(cr);
-    cairo_restore(cr);
-    cairo_surface_destroy(img);
-  }
-  cairo_save(cr);
+  const double vmax =
+      std::max(vmin + 10.0, std::ceil(std::min(raster.max_db, thr + 60.0) / 5.0) * 5.0);
+  paint_raster(c, a, raster, vmin, vmax, p);
+  cairo_save(c.cr());
   a.clip(c);
-  // Coverage boundary: marching squares on the covered mask, one segment per crossing cell.
-  {
-    auto X = [&](double i) { return a.left + (i + 0.5) * (a.right - a.left) / nx; };
-    auto Y = [&](double j) { return a.top + (j + 0.5) * (a.bottom - a.top) / ny; };
-    for (const detail::ContourSegment& e : detail::marching_squares(cov, nx, ny)) {
-      cairo_move_to(cr, X(e.x0), Y(e.y0));
-      cairo_line_to(cr, X(e.x1), Y(e.y1));
-    }
-    c.set_color({1, 1, 1, 0.95});
-    cairo_set_line_width(cr, 1.6 * std::max(1.0, s));
-    cairo_stroke(cr);
-  }
-  // Macro grid.
-  c.set_color({1, 1, 1, 0.18});
-  cairo_set_line_width(cr, 1.0);
-  for (int r = 0; r <= m.grid.rows; ++r) {
-    const double y = a.bottom - r * m.grid.cell_m * scale;
-    cairo_move_to(cr, a.left, y);
-    cairo_line_to(cr, a.right, y);
-  }
-  for (int col = 0; col <= m.grid.cols; ++col) {
-    const double x = a.left + col * m.grid.cell_m * scale;
-    cairo_move_to(cr, x, a.top);
-    cairo_line_to(cr, x, a.bottom);
-  }
-  cairo_stroke(cr);
-  // No-fly cells (hatched red) and zones (red circles).
-  const Color nf = Color::of(p.no_fly);
-  for (const auto& cell : m.no_fly_cells) {
-    const double x0 = a.left + cell.col * m.grid.cell_m * scale;
-    const double y1 = a.bottom - cell.row * m.grid.cell_m * scale;
-    const double sz = m.grid.cell_m * scale;
-    cairo_rectangle(cr, x0, y1 - sz, sz, sz);
-    c.set_color(nf.with_alpha(0.45));
-    cairo_fill_preserve(cr);
-    c.set_color(nf);
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
-  }
-  for (const auto& z : m.no_fly_zones) {
-    cairo_arc(cr, a.left + z.center_m.x() * scale, a.bottom - z.center_m.y() * scale,
-              z.radius_m * scale, 0, 2 * M_PI);
-    c.set_color(nf.with_alpha(0.35));
-    cairo_fill_preserve(cr);
-    c.set_color(nf);
-    cairo_set_line_width(cr, 1.8);
-    cairo_stroke(cr);
-  }
-  // Power stations: green squares at the cell centres.
-  std::vector<geometry::MacroCell> ps = m.power_stations;
-  ps.push_back(m.start);
-  for (const auto& cell : ps) {
-    const Eigen::Vector2d q = geometry::macro_center_W(m.grid, cell);
-    const double r = std::max(3.0, 0.18 * m.grid.cell_m * scale);
-    cairo_rectangle(cr, a.left + q.x() * scale - r, a.bottom - q.y() * scale - r, 2 * r, 2 * r);
-    c.set_color(Color::of(p.power_station));
-    cairo_fill_preserve(cr);
-    c.set_color({1, 1, 1, 1});
-    cairo_set_line_width(cr, 1.2);
-    cairo_stroke(cr);
-  }
-  {  // Destination: a gold star-ish diamond.
-    const Eigen::Vector2d q = geometry::macro_center_W(m.grid, m.destination);
-    const double x = a.left + q.x() * scale, y = a.bottom - q.y() * scale;
-    const double r = std::max(4.0, 0.3 * m.grid.cell_m * scale);
-    cairo_move_to(cr, x, y - r);
-    cairo_line_to(cr, x + r, y);
-    cairo_line_to(cr, x, y + r);
-    cairo_line_to(cr, x - r, y);
-    cairo_close_path(cr);
-    c.set_color(Color::of(p.destination));
-    cairo_fill_preserve(cr);
-    c.set_color({0.1, 0.1, 0.1, 1});
-    cairo_set_line_width(cr, 1.2);
-    cairo_stroke(cr);
-  }
-  // Base stations: triangles (ground) and diamonds (aerial) with their ids.
-  c.font(12.0 * s, true);
-  for (const auto& st : m.base_stations) {
-    const double x = a.left + st.position_m.x() * scale, y = a.bottom - st.position_m.y() * scale;
-    const double r = 8.0 * s;
-    if (st.type == channel::StationType::ground) {
-      cairo_move_to(cr, x, y - r);
-      cairo_line_to(cr, x + 0.87 * r, y + 0.5 * r);
-      cairo_line_to(cr, x - 0.87 * r, y + 0.5 * r);
-    } else {
-      cairo_move_to(cr, x, y - r);
-      cairo_line_to(cr, x + 0.75 * r, y);
-      cairo_line_to(cr, x, y + r);
-      cairo_line_to(cr, x - 0.75 * r, y);
-    }
-    cairo_close_path(cr);
-    c.set_color(st.type == channel::StationType::ground ? Color{1, 1, 1, 1} : Color::of(p.aerial));
-    cairo_fill_preserve(cr);
-    c.set_color({0.05, 0.05, 0.05, 1});
-    cairo_set_line_width(cr, 1.4);
-    cairo_stroke(cr);
-    c.set_color({1, 1, 1, 1});
-    c.text(st.id, x + r + 3, y - 2, 0.0, 1.0);
-  }
-  cairo_restore(cr);
+  const MapOverlay overlay{m, p, c, a, scale, s};
+  overlay.contour(raster);
+  overlay.macro_grid();
+  overlay.no_fly();
+  overlay.pads();
+  overlay.stations();
+  cairo_restore(c.cr());
   a.decorate(c, "x (km, east)", "y (km, north)", detail::nice_ticks(0, W / 1000.0, 8),
              detail::nice_ticks(0, H / 1000.0, 8));
-  // Colour bar with the threshold marked.
+  // Colour bar with the threshold marked: a dark red tick on a light halo.
   const double cb_l = a.right + 22.0 * s, cb_w = 20.0 * s;
-  detail::draw_colorbar(c, cb_l, a.top, cb_w, a.bottom - a.top, vmin, vmax, cmap, "best SNR (dB)",
-                        12.0 * s, detail::nice_ticks(vmin, vmax, 8));
+  detail::draw_colorbar(
+      c, cb_l, a.top, cb_w, a.bottom - a.top, vmin, vmax, [](double t) { return viridis(t); },
+      "best SNR (dB)", 12.0 * s, detail::nice_ticks(vmin, vmax, 8));
   {
     const double y = a.top + (a.bottom - a.top) * (1.0 - (thr - vmin) / (vmax - vmin));
-    cairo_move_to(cr, cb_l - 4, y);
-    cairo_line_to(cr, cb_l + cb_w + 4, y);
-    c.set_color({1, 1, 1, 1});
-    cairo_set_line_width(cr, 3.0);
-    cairo_stroke_preserve(cr);
-    c.set_color({0.8, 0.1, 0.1, 1});
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
+    c.line(cb_l - 4, y, cb_l + cb_w + 4, y);
+    c.stroke(p.paper, 3.0, true);
+    c.stroke(p.threshold, 1.5);
   }
   // Legend under the title line, outside the map.
+  const Color nf = Color::of(p.no_fly);
   std::vector<LegendEntry> e{
-      {fmt("coverage edge (SNR = %.0f dB)", thr), {0.6, 0.6, 0.6, 1}, LegendKind::line},
-      {"not covered (dimmed)", {0.8, 0.8, 0.8, 1}, LegendKind::patch, {0.4, 0.4, 0.4, 1}},
+      {fmt("coverage edge (SNR = %.0f dB)", thr), p.contour_key, LegendKind::line},
+      {"not covered (dimmed)", p.uncovered_key, LegendKind::patch, p.uncovered_key_edge},
       {"no-fly cell / zone", nf.with_alpha(0.6), LegendKind::patch, nf},
-      {"power station", Color::of(p.power_station), LegendKind::patch, {0.3, 0.3, 0.3, 1}},
-      {"destination", Color::of(p.destination), LegendKind::patch, {0.3, 0.3, 0.3, 1}},
-      {"ground / aerial BS", {1, 1, 1, 1}, LegendKind::marker}};
+      {"power station", Color::of(p.power_station), LegendKind::patch, p.legend_edge},
+      {"destination", Color::of(p.destination), LegendKind::patch, p.legend_edge},
+      {"ground / aerial BS", p.paper, LegendKind::marker}};
   detail::draw_legend(c, e, o.width_px - 8.0 * s, a.bottom - 6.0 * 1.55 * 11.0 * s - 12.0 * s, 1.0,
                       11.0 * s);
   std::string title = o.title;

@@ -34,7 +34,17 @@ struct Rgb8 {
   friend bool operator==(const Rgb8&, const Rgb8&) = default;
 };
 
-/// Colours of the 3D image (and of the 2D figures where the same thing appears).
+/// A colour with alpha, components in [0, 1] (cairo's: the 2D figures and the overlay).
+struct Color {
+  double r{0}, g{0}, b{0}, a{1};
+  static Color of(Rgb8 c, double alpha = 1.0) {
+    return {c.r / 255.0, c.g / 255.0, c.b / 255.0, alpha};
+  }
+  Color with_alpha(double alpha) const { return {r, g, b, alpha}; }
+};
+
+/// Colours of the 3D image and of the 2D figures (which use the first block where the same thing
+/// appears, and the second for what only they draw; their data series take matplotlib's tab10).
 struct Palette {
   Rgb8 background{246, 247, 249};
   Rgb8 regular{226, 222, 208};      ///< ordinary macro cell (ground tint)
@@ -47,6 +57,27 @@ struct Palette {
   Rgb8 mast{70, 70, 78};
   Rgb8 aerial{156, 39, 176};
   Rgb8 coverage{30, 136, 229};  ///< translucent coverage discs
+
+  // 2D figures.
+  Color paper{1, 1, 1, 1};                  ///< background, cell borders, light letters and fills
+  Color text{0.1, 0.1, 0.1, 1};             ///< labels, dark letters, dark outlines
+  Color ink{0.05, 0.05, 0.05, 1};           ///< the start's frame, outlines of markers and glyphs
+  Color legend_edge{0.3, 0.3, 0.3, 1};      ///< outline of legend patches
+  Rgb8 policy_cell{52, 101, 164};           ///< policy map: a regular cell (paper Fig. 2: blue)
+  Rgb8 impassable{150, 120, 120};           ///< policy map: 'X' that is not a mission no-fly cell
+  Color route{1.0, 0.93, 0.25, 1};          ///< policy map: outline of the route's cells
+  Color route_line{0.1, 0.1, 0.1, 0.55};    ///< policy map: the route through the cell centres
+  Color recharge_edge{0.05, 0.35, 0.1, 1};  ///< policy map: rim of a recharge stop's dot
+  Color recharge{0.18, 0.65, 0.25, 1};      ///< battery figure: a recharge stop
+  Color reachable{0.35, 0.35, 0.35, 1};     ///< sweep: fraction of free cells that reach D
+  Color all_reachable{0.6, 0.6, 0.6, 1};    ///< sweep: trials where every free cell reaches D
+  Color contour{1, 1, 1, 0.95};             ///< coverage map: the min_snr_db contour
+  Color contour_key{0.6, 0.6, 0.6, 1};      ///< its legend line (white would not show there)
+  Rgb8 uncovered{200, 200, 200};            ///< coverage map: uncovered ground is dimmed toward it
+  Color uncovered_key{0.8, 0.8, 0.8, 1};    ///< its legend patch
+  Color uncovered_key_edge{0.4, 0.4, 0.4, 1};
+  Color macro_grid{1, 1, 1, 0.18};    ///< coverage map: macro-cell lines over the heat map
+  Color threshold{0.8, 0.1, 0.1, 1};  ///< coverage map: min_snr_db on the colour bar
 };
 
 /// Which camera the 3D image uses.

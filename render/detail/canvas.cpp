@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <system_error>
 
@@ -95,6 +96,90 @@ void Canvas::text(const std::string& s, double x, double y, double ax, double ay
   cairo_show_text(cr_, s.c_str());
   cairo_restore(cr_);
   cairo_new_path(cr_);  // show_text leaves a current point: later arcs must not join it
+}
+
+void Canvas::rect(double x, double y, double w, double h) const {
+  cairo_rectangle(cr_, x, y, w, h);
+}
+
+void Canvas::circle(double x, double y, double r) const {
+  cairo_new_sub_path(cr_);
+  cairo_arc(cr_, x, y, r, 0, 2 * M_PI);
+}
+
+void Canvas::line(double x0, double y0, double x1, double y1) const {
+  cairo_move_to(cr_, x0, y0);
+  cairo_line_to(cr_, x1, y1);
+}
+
+void Canvas::polyline(std::span<const Point> pts) const {
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (i == 0) {
+      cairo_move_to(cr_, pts[i].x, pts[i].y);
+    } else {
+      cairo_line_to(cr_, pts[i].x, pts[i].y);
+    }
+  }
+}
+
+void Canvas::polygon(std::span<const Point> pts) const {
+  polyline(pts);
+  cairo_close_path(cr_);
+}
+
+void Canvas::polygon(std::initializer_list<Point> pts) const {
+  polygon(std::span<const Point>(pts.begin(), pts.size()));
+}
+
+void Canvas::fill(const Color& c) const {
+  set_color(c);
+  cairo_fill(cr_);
+}
+
+void Canvas::stroke(const Color& c, double width_px, bool keep_path) const {
+  set_color(c);
+  cairo_set_line_width(cr_, width_px);
+  if (keep_path) {
+    cairo_stroke_preserve(cr_);
+  } else {
+    cairo_stroke(cr_);
+  }
+}
+
+void Canvas::fill_and_stroke(const Color& fill, const Color& edge, double width_px) const {
+  set_color(fill);
+  cairo_fill_preserve(cr_);
+  stroke(edge, width_px);
+}
+
+void Canvas::dash(double on_px, double off_px) const {
+  const double d[] = {on_px, off_px};
+  cairo_set_dash(cr_, d, 2, 0);
+}
+
+void Canvas::solid() const { cairo_set_dash(cr_, nullptr, 0, 0); }
+
+void Canvas::image(std::span<const std::uint32_t> rgb, int w, int h, double x, double y,
+                   double box_w, double box_h) const {
+  if (w <= 0 || h <= 0 || rgb.size() != static_cast<std::size_t>(w) * h) {
+    throw std::invalid_argument("Canvas::image: pixel count is not w * h");
+  }
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  for (int j = 0; j < h; ++j) {
+    std::memcpy(data + static_cast<std::ptrdiff_t>(j) * stride,
+                rgb.data() + static_cast<std::ptrdiff_t>(j) * w, 4 * static_cast<std::size_t>(w));
+  }
+  cairo_surface_mark_dirty(img);
+  cairo_save(cr_);
+  cairo_translate(cr_, x, y);
+  cairo_scale(cr_, box_w / w, box_h / h);
+  cairo_set_source_surface(cr_, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr_), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr_);
+  cairo_restore(cr_);
+  cairo_surface_destroy(img);
 }
 
 void Canvas::write_png(const std::filesystem::path& png) const {

@@ -5,8 +5,11 @@
 
 #include <cairo.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,20 +17,18 @@
 
 namespace uavplan::render::detail {
 
-/// A colour with alpha, components in [0, 1].
-struct Color {
-  double r{0}, g{0}, b{0}, a{1};
-  static Color of(Rgb8 c, double alpha = 1.0) {
-    return {c.r / 255.0, c.g / 255.0, c.b / 255.0, alpha};
-  }
-  Color with_alpha(double alpha) const { return {r, g, b, alpha}; }
-};
+using Color = render::Color;
 
 /// matplotlib's tab10 cycle.
 Color tab10(int i);
 
 /// Throws std::invalid_argument unless 16 ≤ w, h ≤ 16384.
 void check_size(int width_px, int height_px, const char* what);
+
+/// A point in pixels (x right, y down).
+struct Point {
+  double x{0}, y{0};
+};
 
 /// An ARGB32 cairo surface and its context.
 class Canvas {
@@ -54,6 +55,29 @@ class Canvas {
   /// when negative, as cairo's y points down).
   void text(const std::string& s, double x, double y, double ax, double ay,
             double angle_rad = 0.0) const;
+
+  // Shapes: each adds to cairo's current path (a new sub-path; none joins the previous one
+  // unless said), which fill / stroke / fill_and_stroke then paint and clear.
+  void rect(double x, double y, double w, double h) const;
+  void circle(double x, double y, double r) const;
+  void line(double x0, double y0, double x1, double y1) const;
+  /// An open line through the points (nothing for none).
+  void polyline(std::span<const Point> pts) const;
+  /// A closed polygon through the points.
+  void polygon(std::span<const Point> pts) const;
+  void polygon(std::initializer_list<Point> pts) const;
+  void fill(const Color& c) const;
+  /// keep_path: the path stays for another stroke (a halo under a thinner line).
+  void stroke(const Color& c, double width_px, bool keep_path = false) const;
+  /// Fills the path, then outlines the same path.
+  void fill_and_stroke(const Color& fill, const Color& edge, double width_px) const;
+  /// Dashes (on, off in pixels) for the following strokes; solid() ends them.
+  void dash(double on_px, double off_px) const;
+  void solid() const;
+  /// An RGB image (0x00RRGGBB per pixel, row-major, w × h) stretched over the pixel box
+  /// (x, y, box_w, box_h), each image pixel a sharp rectangle (nearest neighbour).
+  void image(std::span<const std::uint32_t> rgb, int w, int h, double x, double y, double box_w,
+             double box_h) const;
 
   /// Writes the PNG to png via a temporary file in the same folder and a rename.
   void write_png(const std::filesystem::path& png) const;

@@ -15,9 +15,6 @@ double fig_scale(const FigureOptions& o);
 /// Standard axes box: room for tick labels and axis labels left/bottom, title on top.
 Axes standard_axes(const FigureOptions& o, double right_extra = 0.0);
 
-/// Dark grey of titles, labels and tick text.
-inline const Color kText{0.1, 0.1, 0.1, 1};
-
 /// printf(f, v) as a string (up to 95 characters).
 std::string fmt(const char* f, double v);
 
