@@ -18,10 +18,9 @@ function(uavplan_add_test name)
 endfunction()
 
 foreach(layer IN LISTS UAVPLAN_LAYERS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+  add_subdirectory(${layer})
 endforeach()
+add_subdirectory(style)
 
 # Style (DESIGN.md): every C++ file of ours matches .clang-format (Google, 100 columns). Runs when
 # clang-format is installed (it is on this project's machines; install-deps.sh names it).
