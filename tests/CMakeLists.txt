@@ -26,14 +26,11 @@ add_subdirectory(style)
 # clang-format is installed (it is on this project's machines; install-deps.sh names it).
 find_program(UAVPLAN_CLANG_FORMAT NAMES clang-format clang-format-14)
 if(UAVPLAN_CLANG_FORMAT)
-  file(GLOB_RECURSE uavplan_format_sources CONFIGURE_DEPENDS
-       ${PROJECT_SOURCE_DIR}/channel/*.[ch]pp ${PROJECT_SOURCE_DIR}/geometry/*.[ch]pp
-       ${PROJECT_SOURCE_DIR}/coarse/*.[ch]pp ${PROJECT_SOURCE_DIR}/mission/*.[ch]pp
-       ${PROJECT_SOURCE_DIR}/fine/*.[ch]pp ${PROJECT_SOURCE_DIR}/plan/*.[ch]pp
-       ${PROJECT_SOURCE_DIR}/export/*.[ch]pp
-       ${PROJECT_SOURCE_DIR}/planner/*.[ch]pp ${PROJECT_SOURCE_DIR}/render/*.[ch]pp
-       ${PROJECT_SOURCE_DIR}/app/*.[ch]pp ${PROJECT_SOURCE_DIR}/tests/*.[ch]pp
-       ${PROJECT_SOURCE_DIR}/bench/*.[ch]pp ${PROJECT_SOURCE_DIR}/fuzz/*.[ch]pp)
+  set(uavplan_format_globs "")
+  foreach(folder IN LISTS UAVPLAN_LAYERS ITEMS tests bench fuzz)
+    list(APPEND uavplan_format_globs ${PROJECT_SOURCE_DIR}/${folder}/*.[ch]pp)
+  endforeach()
+  file(GLOB_RECURSE uavplan_format_sources CONFIGURE_DEPENDS ${uavplan_format_globs})
   add_test(NAME Style.ClangFormat
            COMMAND ${UAVPLAN_CLANG_FORMAT} --dry-run --Werror ${uavplan_format_sources})
 endif()
