@@ -1,5 +1,5 @@
-// `uavplan replan MISSION PLAN UPDATE --at-time T`: re-planning on a changed map (issue #5 §5,
-// planner/replan.hpp, docs/replan.md).
+// `uavplan replan MISSION PLAN UPDATE --at-time T`: re-planning on a changed map
+// (planner/replan.hpp, docs/replan.md).
 #include <chrono>
 #include <cmath>
 #include <sstream>

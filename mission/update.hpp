@@ -1,4 +1,4 @@
-// mission/update — a change of the map while the UAV flies (issue #5 §5; the paper stresses maps
+// mission/update — a change of the map while the UAV flies (docs/replan.md; the paper stresses maps
 // that change: aerial base stations move, zones appear): the update file, validated with the
 // mission reader's own rules, and the mission after the change. Used by `uavplan replan` and by
 // `uavplan verify --update` (which must not depend on the planner).

@@ -77,7 +77,7 @@ struct Violation {
 
 /// Sampling step and tolerances (docs/plan.md explains each choice).
 struct VerifyOptions {
-  double sample_step_m{2.0};      ///< SPEC/issue #5: segments sampled at ≤ 2 m
+  double sample_step_m{2.0};      ///< SPEC "Models": segments sampled at ≤ 2 m
   double battery_tol{1e-6};       ///< absolute, in full batteries
   double time_rel_tol{1e-6};      ///< |Δt| ≤ time_rel_tol·(1 + t)
   double distance_rel_tol{1e-6};  ///< summary distance: |Δ| ≤ tol·(1 + d)

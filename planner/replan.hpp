@@ -1,4 +1,4 @@
-// planner/replan — re-planning on a changed map (issue #5 §5). The paper stresses maps that
+// planner/replan — re-planning on a changed map (docs/replan.md). The paper stresses maps that
 // change while the UAV flies (§I: aerial base stations move, zones appear): given a mission, its
 // plan, the time T at which the map changes and the change (a MapUpdate), re-plan from the UAV's
 // state at T — position and battery interpolated along the plan's trajectory (after the recharge

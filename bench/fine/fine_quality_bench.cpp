@@ -1,6 +1,7 @@
-// Issue §3 study with timings: N seeded random macro cells (tests/fine/random_cells.hpp; the slow
-// test test_fine_quality asserts the same figures for N = 500): agreement of the Q-learner with
-// the exact solver, episodes to convergence, solve times, and NLopt smoothing savings.
+// The fine quality study (docs/fine.md) with timings: N seeded random macro cells
+// (tests/fine/random_cells.hpp; the slow test test_fine_quality asserts the same figures for N =
+// 500): agreement of the Q-learner with the exact solver, episodes to convergence, solve times, and
+// NLopt smoothing savings.
 //   build-fine/bench/fine/bench_fine_quality [N=500] [first_seed=1000]
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-// Issue §5: a peer side by side. In the same random macro cells (tests/fine/random_cells.hpp,
+// A peer side by side (docs/fine.md). In the same random macro cells (tests/fine/random_cells.hpp,
 // queries from a face voxel to one voxel drawn from the exit face's entrances or the pad column),
 // OMPL's RRT* and PRM* plan in the cell's box with the SAME validity checker
 // (fine::FreeSpace::point_free) and motion check (FreeSpace::segment_free, samples ≤ 2 m apart) and

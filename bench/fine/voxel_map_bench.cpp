@@ -1,4 +1,4 @@
-// Issue §2 bench: time to build the voxel maps of all 400 macro cells of a paper-like mission
+// Bench (docs/fine.md): time to build the voxel maps of all 400 macro cells of a paper-like mission
 // (20×20 cells, 20×20×5 voxels), on 1 and 2 threads, median of 5 runs; plus the blocked
 // fractions by reason. With a mission file argument (e.g. data/default.json) that mission is
 // timed as well.

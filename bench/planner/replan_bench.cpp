@@ -1,6 +1,6 @@
-// Claim (issue #5 §5): re-planning on a changed map warm-started from the previous coarse Q table
-// needs fewer learner episodes than a cold start. On the default mission the aerial station a2 is
-// moved from (4500, 10000, 300) to (15000, 1000, 300) m — which breaks the original plan's
+// Claim (docs/replan.md): re-planning on a changed map warm-started from the previous coarse Q
+// table needs fewer learner episodes than a cold start. On the default mission the aerial station
+// a2 is moved from (4500, 10000, 300) to (15000, 1000, 300) m — which breaks the original plan's
 // coverage after ~850 s — and the plan is re-planned from T ∈ {150, 300, 600, 900} s:
 //   warm  = energy learner from the previous table (and its battery quantum),
 //   cold  = the same model (same quantum), Q from the admissible heuristic,

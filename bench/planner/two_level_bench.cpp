@@ -1,6 +1,6 @@
-// Claim (issue #5 §6): the full two-level plan of the default mission (every route cell refined)
-// takes seconds, and its cost grows with the route length. Prints wall time (median of runs),
-// the share per layer, peak memory (VmHWM), and the same on a 100 × 100 macro grid (80 km).
+// Claim (README "Benchmarks"): the full two-level plan of the default mission (every route cell
+// refined) takes seconds, and its cost grows with the route length. Prints wall time (median of
+// runs), the share per layer, peak memory (VmHWM), and the same on a 100 × 100 macro grid (80 km).
 //
 // Usage: bench_two_level [MISSION.json] [runs]   (default: data/default.json, 3 runs)
 // What bounds it: voxel-map construction is coverage + FCL clearance per voxel centre and per

@@ -1,5 +1,5 @@
 // Quality study (slow): learned routes against the exact optimum on seeded random missions
-// (issue §3). 20 × 20 and 40 × 40, 10–60 power stations, 0–15 % no-fly cells, a third of them
+// (docs/coarse.md). 20 × 20 and 40 × 40, 10–60 power stations, 0–15 % no-fly cells, a third of them
 // with a 120 s recharge. Asserts: the energy learner is feasible whenever exact is and equal to
 // the optimum on ≥ 99 %; prints the paper learner's feasibility rate, gap, no-fly crossings and
 // battery depletions.

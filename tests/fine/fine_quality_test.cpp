@@ -1,5 +1,5 @@
-// Issue §3 quality study as a test (label `slow`): on 500 seeded random macro cells the
-// Q-learner's path is always valid, within 1 % of the exact energy on ≥ 99 % of the cells where
+// The fine quality study (docs/fine.md) as a test (label `slow`): on 500 seeded random macro cells
+// the Q-learner's path is always valid, within 1 % of the exact energy on ≥ 99 % of the cells where
 // a crossing exists, and says "no crossing" exactly when the exact solver does.
 // bench/fine/fine_quality_bench.cpp prints the same study with timings.
 #include <gtest/gtest.h>

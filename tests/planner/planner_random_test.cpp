@@ -1,4 +1,4 @@
-// Issue #5 §4: seeded random missions with station lists and obstacles — every plan the planner
+// Seeded random missions with station lists and obstacles — every plan the planner
 // calls feasible passes the independent verifier. Labelled `slow`.
 #include <gtest/gtest.h>
 
