@@ -25,11 +25,11 @@ if(UAVPLAN_SANITIZE)
 endif()
 
 # The layer order, leaves first: an include may point down this list only, never into another
-# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it). util and
-# python are planned layers without a folder yet. UAVPLAN_LAYERS are the ones built.
+# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it). python
+# is a planned layer without a folder yet. UAVPLAN_LAYERS are the ones built.
 set(UAVPLAN_LAYER_ORDER
     util channel geometry coarse mission fine plan export planner render app python)
-set(UAVPLAN_LAYERS channel geometry coarse mission fine plan export planner render app)
+set(UAVPLAN_LAYERS util channel geometry coarse mission fine plan export planner render app)
 foreach(layer IN LISTS UAVPLAN_LAYERS)
   add_subdirectory(${layer})
 endforeach()

@@ -12,27 +12,12 @@
 #include "plan/verify.hpp"
 #include "planner/planner.hpp"
 #include "render/render.hpp"
+#include "util/atomic_write.hpp"
 
 namespace uavplan::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Writes text to path through a temporary file and a rename: never a half-written file.
-void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw mission::InputError(path.string(), "", "cannot write the file");
-    }
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -90,14 +75,14 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       // The Fig. 2 letters as text too, one row per line (row 0 first, as in the paper).
       std::string text;
       for (const auto& row : r.plan.policy) text += row + '\n';
-      write_text_atomic(*o.images / "policy.txt", text);
+      util::write_file_atomic(*o.images / "policy.txt", text);
     }
     if (!r.coarse.deltas.empty()) {
       std::ostringstream csv;
       csv << "episode,max_abs_delta_q\n";
       for (std::size_t i = 0; i < r.coarse.deltas.size(); ++i)
         csv << i + 1 << ',' << r.coarse.deltas[i] << '\n';
-      write_text_atomic(*o.images / "convergence.csv", csv.str());
+      util::write_file_atomic(*o.images / "convergence.csv", csv.str());
     }
   }
   if (!o.quiet) {

@@ -13,6 +13,7 @@
 #include "mission/mission_io.hpp"
 #include "planner/coarse_adapter.hpp"
 #include "render/render.hpp"
+#include "util/atomic_write.hpp"
 
 namespace uavplan::app {
 namespace {
@@ -77,14 +78,7 @@ int cmd_sweep(const SweepCliOptions& o, std::ostream& out, std::ostream& err) {
   std::ostringstream csv;
   coarse::write_sweep_csv(csv, rows);
   const std::filesystem::path csv_path = o.output_dir / "sweep.csv";
-  {
-    const std::filesystem::path tmp = csv_path.string() + ".tmp";
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << csv.str();
-    f.close();
-    if (!f) throw mission::InputError(csv_path.string(), "", "cannot write the file");
-    std::filesystem::rename(tmp, csv_path);
-  }
+  util::write_file_atomic(csv_path, csv.str());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<render::SweepPoint> points;
   for (const auto& r : rows) {

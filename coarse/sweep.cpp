@@ -2,15 +2,15 @@
 #include "coarse/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <ostream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "coarse/exact.hpp"
+#include "util/parallel.hpp"
+#include "util/seed.hpp"
 
 namespace uavplan::coarse {
 
@@ -34,13 +34,6 @@ Proportion wilson_interval(int successes, int trials, double z) {
 }
 
 namespace {
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 /// k distinct elements of `pool` (partial Fisher–Yates), in the order drawn.
 std::vector<int> draw(std::vector<int> pool, int k, std::mt19937_64& rng) {
   for (int i = 0; i < k; ++i) {
@@ -54,6 +47,7 @@ std::vector<int> draw(std::vector<int> pool, int k, std::mt19937_64& rng) {
 }  // namespace
 
 std::uint64_t trial_seed(std::uint64_t seed, int extra_ps, int trial) {
+  using util::splitmix64;
   return splitmix64(splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(extra_ps)) ^
                     static_cast<std::uint64_t>(trial));
 }
@@ -123,64 +117,42 @@ std::vector<SweepRow> run_sweep(const MacroMap& base, const SweepParams& params,
   // Fail early (on the calling thread) when the grid cannot hold ps_max stations.
   (void)with_random_power_stations(base, params.ps_max, 0);
   std::vector<TrialOutcome> out(static_cast<std::size_t>(total));
-  std::atomic<std::int64_t> next{0};
   std::int64_t done = 0;
   std::mutex progress_mutex;
-  std::mutex error_mutex;
-  std::exception_ptr error;
-
-  auto worker = [&] {
-    try {
-      for (;;) {
-        const std::int64_t job = next.fetch_add(1);
-        if (job >= total) return;
-        const int n = params.ps_min + static_cast<int>(job / params.trials);
-        const int trial = static_cast<int>(job % params.trials);
-        const std::uint64_t seed = trial_seed(params.seed, n, trial);
-        const MacroMap map = with_random_power_stations(base, n, seed);
-        TrialOutcome& o = out[static_cast<std::size_t>(job)];
-        const Route exact = solve_exact(map);
-        o.exact_feasible = exact.feasible;
-        const auto reach = reachable_from_full(map);
-        o.reachable = reachable_fraction(map, reach);
-        o.all_reachable = o.reachable >= 1.0;
-        if (params.run_energy) {
-          EnergyParams ep = params.energy;
-          ep.learning.seed = splitmix64(seed ^ 0xe4e5ULL);
-          const EnergyResult er = plan_energy(map, ep);
-          o.energy_feasible = er.route.feasible;
-          o.energy_optimal =
-              exact.feasible && er.route.feasible &&
-              std::abs(er.route.time_s - exact.time_s) <= 1e-6 * std::max(1.0, exact.time_s);
-        }
-        if (params.run_paper) {
-          PaperParams pp = params.paper;
-          pp.learning.seed = splitmix64(seed ^ 0x9a9eULL);
-          const PaperResult pr = plan_paper(map, pp);
-          o.paper_feasible = pr.route.feasible;
-          if (pr.route.feasible && exact.feasible)
-            o.paper_gap = pr.route.time_s / exact.time_s - 1.0;
-        }
-        if (progress) {
-          const std::lock_guard<std::mutex> lock(progress_mutex);
-          ++done;
-          progress(done, total);
-        }
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next.store(total);
+  util::parallel_for(static_cast<std::size_t>(total), params.threads, [&](std::size_t job_index) {
+    const auto job = static_cast<std::int64_t>(job_index);
+    const int n = params.ps_min + static_cast<int>(job / params.trials);
+    const int trial = static_cast<int>(job % params.trials);
+    const std::uint64_t seed = trial_seed(params.seed, n, trial);
+    const MacroMap map = with_random_power_stations(base, n, seed);
+    TrialOutcome& o = out[job_index];
+    const Route exact = solve_exact(map);
+    o.exact_feasible = exact.feasible;
+    const auto reach = reachable_from_full(map);
+    o.reachable = reachable_fraction(map, reach);
+    o.all_reachable = o.reachable >= 1.0;
+    if (params.run_energy) {
+      EnergyParams ep = params.energy;
+      ep.learning.seed = util::splitmix64(seed ^ 0xe4e5ULL);
+      const EnergyResult er = plan_energy(map, ep);
+      o.energy_feasible = er.route.feasible;
+      o.energy_optimal =
+          exact.feasible && er.route.feasible &&
+          std::abs(er.route.time_s - exact.time_s) <= 1e-6 * std::max(1.0, exact.time_s);
     }
-  };
-  unsigned threads =
-      params.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : params.threads;
-  threads = static_cast<unsigned>(std::min<std::int64_t>(threads, total));
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+    if (params.run_paper) {
+      PaperParams pp = params.paper;
+      pp.learning.seed = util::splitmix64(seed ^ 0x9a9eULL);
+      const PaperResult pr = plan_paper(map, pp);
+      o.paper_feasible = pr.route.feasible;
+      if (pr.route.feasible && exact.feasible) o.paper_gap = pr.route.time_s / exact.time_s - 1.0;
+    }
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      progress(done, total);
+    }
+  });
 
   // Aggregate in (n, trial) order: independent of the thread count.
   std::vector<SweepRow> rows;

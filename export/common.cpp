@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "export/detail/atomic_write.hpp"
 #include "export/export.hpp"
+#include "util/atomic_write.hpp"
 
 namespace uavplan::exporter {
 
@@ -63,11 +63,11 @@ std::vector<LegSpan> battery_legs(const plan::Plan& plan) {
 }
 
 void write_qgc(const QgcExport& legs, const std::filesystem::path& dir) {
-  for (const QgcLeg& leg : legs.legs) detail::write_text_atomic(dir / leg.file_name, leg.text);
+  for (const QgcLeg& leg : legs.legs) util::write_file_atomic(dir / leg.file_name, leg.text);
 }
 
 void write_geojson(const std::string& text, const std::filesystem::path& dir) {
-  detail::write_text_atomic(dir / "plan.geojson", text);
+  util::write_file_atomic(dir / "plan.geojson", text);
 }
 
 }  // namespace uavplan::exporter

@@ -1,10 +1,10 @@
 #include "fine/voxel_map.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
+
+#include "util/parallel.hpp"
 
 namespace uavplan::fine {
 
@@ -110,20 +110,9 @@ std::vector<FineVoxelMap> build_voxel_maps(const FreeSpace& space, std::span<con
     }
   }
   std::vector<FineVoxelMap> out(cells.size());
-  if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
-  threads =
-      std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, cells.size())));
   // Each map depends only on its cell: any work split gives the same result.
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < cells.size(); i = next++) {
-      out[i] = build_voxel_map(space, cells[i]);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  util::parallel_for(cells.size(), threads,
+                     [&](std::size_t i) { out[i] = build_voxel_map(space, cells[i]); });
   return out;
 }
 

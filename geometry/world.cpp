@@ -21,30 +21,28 @@ namespace {
 
 bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
 
-/// Load a .bt (binary, occupancy only) or .ot (full tree) file; throws with the file named.
+/// Load a .bt (binary, occupancy only) or .ot (full tree) file; throws OctomapFileError with the
+/// reason (the caller knows which field named the file).
 std::shared_ptr<octomap::OcTree> load_octree(const std::filesystem::path& path) {
   const std::string name = path.string();
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::invalid_argument(name + ": OctoMap file not found");
-  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw OctomapFileError(path, "no such file");
   const std::string ext = path.extension().string();
   if (ext == ".bt") {
     auto tree = std::make_shared<octomap::OcTree>(0.1);
-    if (!tree->readBinary(name)) {
-      throw std::invalid_argument(name + ": not a readable OctoMap binary (.bt) file");
-    }
+    if (!tree->readBinary(name))
+      throw OctomapFileError(path, "not a readable OctoMap binary (.bt) file");
     return tree;
   }
   if (ext == ".ot") {
     std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(name));
     auto* as_tree = dynamic_cast<octomap::OcTree*>(any.get());
-    if (as_tree == nullptr) {
-      throw std::invalid_argument(name + ": not a readable OctoMap OcTree (.ot) file");
-    }
+    if (as_tree == nullptr)
+      throw OctomapFileError(path, "not a readable OctoMap OcTree (.ot) file");
     any.release();
     return std::shared_ptr<octomap::OcTree>(as_tree);
   }
-  throw std::invalid_argument(name + ": expected an OctoMap file ending in .bt or .ot");
+  throw OctomapFileError(path, "a file name ending in neither .bt nor .ot");
 }
 
 }  // namespace
@@ -143,6 +141,15 @@ World::World(GridSpec grid, std::vector<Box> boxes, std::vector<NoFlyZone> zones
     impl->fcl_octree->computeLocalAABB();
   }
   impl_ = std::move(impl);
+}
+
+std::size_t count_octomap_occupied_leaves(const std::filesystem::path& file) {
+  const std::shared_ptr<octomap::OcTree> tree = load_octree(file);
+  std::size_t occupied = 0;
+  for (auto it = tree->begin_leafs(); it != tree->end_leafs(); ++it) {
+    if (tree->isNodeOccupied(*it)) ++occupied;
+  }
+  return occupied;
 }
 
 const GridSpec& World::grid() const { return impl_->grid; }

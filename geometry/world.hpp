@@ -23,6 +23,9 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/grid.hpp"
@@ -35,9 +38,9 @@ class World {
  public:
   /// An empty world over the grid's area (no obstacles, zones or OctoMap).
   explicit World(GridSpec grid);
-  /// Throws std::invalid_argument when a box has min > max or non-finite corners, a zone has a
-  /// negative radius, or the OctoMap file cannot be read (.bt binary or .ot full tree); the
-  /// message names the file.
+  /// Throws std::invalid_argument when a box has min > max or non-finite corners or a zone has a
+  /// negative radius; OctomapFileError when the OctoMap file cannot be read (.bt binary or .ot
+  /// full tree).
   World(GridSpec grid, std::vector<Box> boxes, std::vector<NoFlyZone> zones,
         const std::optional<std::filesystem::path>& octomap_path = std::nullopt);
 
@@ -78,6 +81,23 @@ class World {
   struct Impl;
   std::shared_ptr<const Impl> impl_;
 };
+
+/// An OctoMap file that World cannot use: what() is "<file>: <reason>"; reason() alone ("no such
+/// file", "not a readable OctoMap binary (.bt) file") for a caller that names the file its own way
+/// (the mission reader: the mission file and /octomap).
+class OctomapFileError : public std::runtime_error {
+ public:
+  OctomapFileError(const std::filesystem::path& file, std::string reason)
+      : std::runtime_error(file.string() + ": " + reason), reason_(std::move(reason)) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
+};
+
+/// Reads an OctoMap file (.bt or .ot) exactly as World does, so that a mission reader can refuse a
+/// corrupt file before planning starts; returns its occupied leaves. Throws OctomapFileError.
+std::size_t count_octomap_occupied_leaves(const std::filesystem::path& file);
 
 /// Rasterise boxes into an OctoMap (world frame, given resolution) and write it as .bt.
 /// Every voxel whose centre lies inside a box is marked occupied. For example worlds and tests;

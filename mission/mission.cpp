@@ -40,18 +40,4 @@ bool Mission::is_no_fly_cell(const geometry::MacroCell& c) const {
   return std::find(no_fly_cells.begin(), no_fly_cells.end(), c) != no_fly_cells.end();
 }
 
-static std::string join_error(const std::string& file, const std::string& pointer,
-                              const std::string& message) {
-  std::string s = file.empty() ? std::string("<mission>") : file;
-  s += ": ";
-  if (!pointer.empty()) s += pointer + ": ";
-  return s + message;
-}
-
-InputError::InputError(std::string file, std::string pointer, std::string message)
-    : std::runtime_error(join_error(file, pointer, message)),
-      file_(std::move(file)),
-      pointer_(std::move(pointer)),
-      message_(std::move(message)) {}
-
 }  // namespace uavplan::mission

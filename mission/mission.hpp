@@ -17,6 +17,7 @@
 #include "geometry/grid.hpp"
 #include "geometry/shapes.hpp"
 #include "mission/uav_model.hpp"
+#include "util/input_error.hpp"
 
 namespace uavplan::mission {
 
@@ -74,18 +75,8 @@ struct Mission {
   bool is_no_fly_cell(const geometry::MacroCell& c) const;
 };
 
-/// A rejected input: which file, which field (RFC 6901 JSON pointer, "" for the whole document)
-/// and what was expected. what() is the one line the CLI prints:
-/// `m.json: /base_stations/3/tx_power_dbm: expected a number in [-30, 60] dBm, got "abc"`.
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, std::string pointer, std::string message);
-  const std::string& file() const { return file_; }
-  const std::string& pointer() const { return pointer_; }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string file_, pointer_, message_;
-};
+/// A rejected input (file, JSON pointer, expectation): util's one type, under the name the
+/// readers of this layer document.
+using InputError = util::InputError;
 
 }  // namespace uavplan::mission

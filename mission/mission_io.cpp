@@ -17,167 +17,27 @@
 #include <system_error>
 #include <utility>
 
-#include "mission/detail/json_read.hpp"
+#include "geometry/world.hpp"
+#include "util/json_reader.hpp"
 
 namespace uavplan::mission {
 namespace {
 
 using json = nlohmann::json;
 
-// ---------------------------------------------------------------------------------------------
-// Text helpers
-
-/// Bounds and parameters as text: integral values without exponent ("10000000", not "1e+07").
-std::string fmt(double v) {
-  if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(static_cast<std::int64_t>(v));
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), r.ptr);
-}
-
-using detail::child;
-using detail::describe;
-using detail::escape_pointer_token;
-
-struct Range {
-  double lo;
-  double hi;
-  bool lo_open{false};
-  bool hi_open{false};
-  const char* unit{""};
-
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  std::string text() const {
-    // Appending (not "(" + fmt(...)) sidesteps a GCC 12 -Wrestrict false positive.
-    std::string s(lo_open ? "(" : "[");
-    s += fmt(lo);
-    s += ", ";
-    s += fmt(hi);
-    s += hi_open ? ")" : "]";
-    if (*unit) {
-      s += ' ';
-      s += unit;
-    }
-    return s;
-  }
-};
-
-/// Levenshtein distance, case-insensitive: for "did you mean" suggestions.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  auto lower = [](char ch) {
-    return (ch >= 'A' && ch <= 'Z') ? static_cast<char>(ch - 'A' + 'a') : ch;
-  };
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t subst = prev[j - 1] + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, subst});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
+using util::child;
+using util::describe;
+using util::escape_pointer_token;
+using util::Range;
+/// Bounds and parameters as text (util::format_number).
+std::string fmt(double v) { return util::format_number(v); }
 
 // ---------------------------------------------------------------------------------------------
-// The reader
+// The reader: util's strict getters plus the mission's own value types.
 
-class Reader : public detail::JsonReader {
+class Reader : public util::JsonReader {
  public:
   using JsonReader::JsonReader;
-
-  /// An object with a fixed set of known keys. Unknown keys are rejected on construction.
-  class Obj {
-   public:
-    Obj(const Reader& r, const json& j, std::string pointer,
-        std::initializer_list<const char*> known)
-        : r_(r), j_(j), pointer_(std::move(pointer)), known_(known) {
-      if (!j.is_object()) {
-        std::string fields;
-        for (const char* k : known_) fields += (fields.empty() ? "" : ", ") + std::string(k);
-        r.fail(pointer_, "expected an object (fields: " + fields + "), got " + describe(j));
-      }
-      for (const auto& item : j.items()) {
-        const std::string& key = item.key();
-        if (std::find_if(known_.begin(), known_.end(), [&](const char* k) { return key == k; }) ==
-            known_.end()) {
-          r.fail(child(pointer_, key), unknown_message(key));
-        }
-      }
-    }
-    const json* find(const char* key) const {
-      const auto it = j_.find(key);
-      return it == j_.end() ? nullptr : &*it;
-    }
-    const json& require(const char* key) const {
-      const json* v = find(key);
-      if (v == nullptr) r_.fail(pointer_, std::string("missing required field \"") + key + "\"");
-      return *v;
-    }
-    std::string at(const char* key) const { return child(pointer_, key); }
-    const std::string& pointer() const { return pointer_; }
-
-   private:
-    std::string unknown_message(const std::string& key) const {
-      const char* best = nullptr;
-      std::size_t best_d = std::numeric_limits<std::size_t>::max();
-      for (const char* k : known_) {
-        const std::size_t d = edit_distance(key, k);
-        if (d < best_d) {
-          best_d = d;
-          best = k;
-        }
-      }
-      const std::string_view b = best ? best : "";
-      const bool prefix =
-          !key.empty() && (b.starts_with(key) || std::string_view(key).starts_with(b));
-      if (best && (best_d <= std::max<std::size_t>(2, b.size() / 3) || prefix)) {
-        return std::string("unknown field; did you mean \"") + best + "\"?";
-      }
-      std::string fields;
-      for (const char* k : known_) fields += (fields.empty() ? "" : ", ") + std::string(k);
-      return "unknown field; expected one of: " + fields;
-    }
-
-    const Reader& r_;
-    const json& j_;
-    std::string pointer_;
-    std::vector<const char*> known_;
-  };
-
-  double number(const json& j, const std::string& pointer, const Range& range) const {
-    if (!j.is_number())
-      fail(pointer, "expected a number in " + range.text() + ", got " + describe(j));
-    const double v = j.get<double>();
-    if (!std::isfinite(v) || !range.contains(v)) {
-      fail(pointer, "expected a number in " + range.text() + ", got " + describe(j));
-    }
-    return v;
-  }
-
-  std::string string(const json& j, const std::string& pointer, std::size_t max_bytes) const {
-    const std::string expect =
-        "expected a non-empty string of at most " + std::to_string(max_bytes) + " bytes";
-    if (!j.is_string()) fail(pointer, expect + ", got " + describe(j));
-    const auto& s = j.get_ref<const std::string&>();
-    if (s.empty() || s.size() > max_bytes) fail(pointer, expect + ", got " + describe(j));
-    return s;
-  }
-
-  /// An array of exactly `n` numbers in `range` (vectors such as position_m).
-  std::vector<double> numbers(const json& j, const std::string& pointer, std::size_t n,
-                              const char* shape, const Range& range) const {
-    if (!j.is_array() || j.size() != n) {
-      fail(pointer, std::string("expected ") + shape + " (" + std::to_string(n) + " numbers in " +
-                        range.text() + "), got " + describe(j));
-    }
-    std::vector<double> v;
-    for (std::size_t i = 0; i < n; ++i) v.push_back(number(j[i], child(pointer, i), range));
-    return v;
-  }
 
   /// A macro cell [row, col] inside the grid.
   geometry::MacroCell cell(const json& j, const std::string& pointer,
@@ -189,17 +49,6 @@ class Reader : public detail::JsonReader {
     const auto row = integer(j[0], child(pointer, std::size_t{0}), 0, g.rows - 1);
     const auto col = integer(j[1], child(pointer, std::size_t{1}), 0, g.cols - 1);
     return {static_cast<int>(row), static_cast<int>(col)};
-  }
-
-  const json& array(const json& j, const std::string& pointer, const char* of,
-                    std::size_t max_size) const {
-    const std::string expect =
-        std::string("expected an array of at most ") + std::to_string(max_size) + " " + of;
-    if (!j.is_array()) fail(pointer, expect + ", got " + describe(j));
-    if (j.size() > max_size) {
-      fail(pointer, expect + ", got " + std::to_string(j.size()) + " elements");
-    }
-    return j;
   }
 };
 
@@ -360,6 +209,13 @@ std::filesystem::path read_octomap(const Reader& r, const json& j,
   if (!std::filesystem::is_regular_file(st)) {
     r.fail(p, "expected an OctoMap file, got " + got + ": not a regular file");
   }
+  // Open it now (as geometry::World will): a corrupt file is bad input here, at validate, not an
+  // internal error half-way through planning.
+  try {
+    (void)geometry::count_octomap_occupied_leaves(path);
+  } catch (const geometry::OctomapFileError& e) {
+    r.fail(p, "expected an OctoMap .bt or .ot file, got " + got + ": " + e.reason());
+  }
   return path;
 }
 
@@ -488,25 +344,11 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   if (const json* v = o.find("grid")) m.grid = read_grid(r, *v);
   if (const json* v = o.find("uav")) m.uav = read_uav(r, *v);
 
-  // Cells need the grid; defaults are checked against it too (a 5×5 grid has no [14, 14]).
+  // Cells need the grid. The endpoints have no default: a plan to a default cell is never what a
+  // user meant.
   const auto& g = m.grid;
-  auto default_cell = [&](const char* key, const geometry::MacroCell& c) {
-    if (!geometry::contains(g, c)) {
-      r.fail("", std::string("missing field \"") + key + "\": its default " +
-                     geometry::to_string(c) + " lies outside the " + std::to_string(g.rows) + "×" +
-                     std::to_string(g.cols) + " grid");
-    }
-  };
-  if (const json* v = o.find("start")) {
-    m.start = r.cell(*v, "/start", g);
-  } else {
-    default_cell("start", m.start);
-  }
-  if (const json* v = o.find("destination")) {
-    m.destination = r.cell(*v, "/destination", g);
-  } else {
-    default_cell("destination", m.destination);
-  }
+  m.start = r.cell(o.require_field("start"), "/start", g);
+  m.destination = r.cell(o.require_field("destination"), "/destination", g);
   if (m.destination == m.start) {
     r.fail("/destination", "expected a cell other than the start " + geometry::to_string(m.start) +
                                ", got " + geometry::to_string(m.destination));
@@ -541,94 +383,6 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   return m;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Parsing with duplicate-key detection and a nesting limit (nlohmann keeps the last of two equal
-// keys silently; a strict reader must not).
-
-struct Frame {
-  bool object{false};
-  std::string token;     ///< current key (object) or element index (array), as a pointer token
-  std::size_t count{0};  ///< elements seen so far (array)
-  std::set<std::string> keys;
-};
-
-std::string pointer_of(const std::vector<Frame>& frames) {
-  std::string p;
-  for (const auto& f : frames) p += "/" + f.token;
-  return p;
-}
-
-json parse_strict(const Reader& r, std::string_view text) {
-  std::vector<Frame> frames;
-  // An element starts inside an array: give it the next index.
-  auto begin_element = [&frames] {
-    if (!frames.empty() && !frames.back().object) {
-      frames.back().token = std::to_string(frames.back().count++);
-    }
-  };
-  json::parser_callback_t cb = [&](int /*depth*/, json::parse_event_t event, json& parsed) -> bool {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: {
-        begin_element();
-        if (frames.size() >= static_cast<std::size_t>(MissionLimits::max_json_depth)) {
-          r.fail(pointer_of(frames), "expected at most " +
-                                         std::to_string(MissionLimits::max_json_depth) +
-                                         " levels of nested arrays/objects, got more");
-        }
-        Frame f;
-        f.object = event == json::parse_event_t::object_start;
-        frames.push_back(std::move(f));
-        break;
-      }
-      case json::parse_event_t::key: {
-        Frame& f = frames.back();
-        const auto& key = parsed.get_ref<const std::string&>();
-        f.token = escape_pointer_token(key);
-        if (!f.keys.insert(key).second) {
-          r.fail(pointer_of(frames), "expected each field once, got \"" + key + "\" twice");
-        }
-        break;
-      }
-      case json::parse_event_t::value:
-        begin_element();
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        frames.pop_back();
-        break;
-    }
-    return true;
-  };
-  try {
-    return json::parse(text.begin(), text.end(), cb, /*allow_exceptions=*/true,
-                       /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
-    // what() = "[json.exception.parse_error.101] parse error at line 1, column 5: ...".
-    std::string what = e.what();
-    if (const auto pos = what.find("] ");
-        what.starts_with("[json.exception") && pos != std::string::npos) {
-      what = what.substr(pos + 2);
-    }
-    r.fail("", "not valid JSON: " + what + " (byte " + std::to_string(e.byte) + ")");
-  } catch (const json::out_of_range& e) {
-    // nlohmann refuses numbers beyond a double's range (406 "number overflow parsing '1e400'")
-    // while lexing them: the frames still say where the value was (an array element not counted).
-    begin_element();
-    const std::string p = pointer_of(frames);
-    std::string what = e.what();
-    std::string literal = "a number outside the range of a double";
-    if (const auto q0 = what.find('\''), q1 = what.rfind('\'');
-        q0 != std::string::npos && q1 > q0) {
-      literal = what.substr(q0 + 1, q1 - q0 - 1);
-    }
-    r.fail(p,
-           "expected a finite number (magnitude at most 1.7976931348623157e308), got " + literal);
-  } catch (const json::exception& e) {
-    r.fail("", std::string("not valid JSON: ") + e.what());
-  }
-}
-
 }  // namespace
 
 Mission parse_mission(std::string_view json_text, const std::filesystem::path& source_name) {
@@ -637,7 +391,7 @@ Mission parse_mission(std::string_view json_text, const std::filesystem::path& s
     return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r';
   });
   if (blank) r.fail("", "empty file, expected a JSON object (a mission)");
-  const json doc = parse_strict(r, json_text);
+  const json doc = util::parse_json_strict(json_text, r.file(), MissionLimits::max_json_depth);
   if (!doc.is_object()) {
     r.fail("", "expected a JSON object (a mission) at the top level, got " + describe(doc));
   }

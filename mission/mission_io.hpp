@@ -5,8 +5,8 @@
 // defaults of mission.hpp (docs/mission.md lists them with their sources in the paper). Unknown
 // and duplicate keys are errors (the nearest known name is suggested), sizes are bounded before
 // anything is allocated, cells must lie inside the grid, and a named `octomap` file must exist
-// (relative paths are resolved against the mission file's folder). nlohmann-json is private to
-// mission_io.cpp and mission/detail/json_read (the getters shared with plan/plan_io.cpp).
+// (relative paths are resolved against the mission file's folder). The parsing and the
+// typed getters are util/json_reader's, shared with the plan and update readers.
 #pragma once
 
 #include <cstddef>

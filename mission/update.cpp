@@ -7,18 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mission/detail/json_read.hpp"
 #include "mission/mission_io.hpp"
+#include "util/json_reader.hpp"
 
 namespace uavplan::mission {
 namespace {
 
 using json = nlohmann::json;
 
-constexpr const char* kKeys[] = {"move_base_stations", "remove_base_stations", "add_base_stations",
-                                 "add_no_fly_zones",   "add_no_fly_cells",     "add_obstacles"};
-
-using detail::describe;
+using util::describe;
 
 // The mission reader validates a list exactly as in a mission file: wrap the list into a mission
 // document with the mission's grid and end cells, parse it, and move the pointer of any error
@@ -67,22 +64,11 @@ bool has_station(const std::vector<channel::BaseStation>& s, const std::string& 
 
 MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& src,
                        const Mission& m) {
-  json doc;
-  try {
-    doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    fail(src, "", std::string("expected JSON text (") + e.what() + ")");
-  }
-  std::string known;
-  for (const char* k : kKeys) known += (known.empty() ? "" : ", ") + std::string(k);
-  if (!doc.is_object())
-    fail(src, "", "expected an object (fields: " + known + "), got " + describe(doc));
-  for (const auto& item : doc.items()) {
-    if (std::none_of(std::begin(kKeys), std::end(kKeys),
-                     [&](const char* k) { return item.key() == k; })) {
-      fail(src, "/" + item.key(), "unknown field; expected one of " + known);
-    }
-  }
+  const json doc = util::parse_json_strict(json_text, src.string(), MissionLimits::max_json_depth);
+  const util::JsonReader r(src.string());
+  (void)util::JsonReader::Obj(r, doc, "",
+                              {"move_base_stations", "remove_base_stations", "add_base_stations",
+                               "add_no_fly_zones", "add_no_fly_cells", "add_obstacles"});
   MapUpdate u;
   // 1. Removals: ids of the mission's stations, each once.
   if (doc.contains("remove_base_stations")) {

@@ -1,11 +1,6 @@
 #include "plan/plan_io.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +11,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "mission/detail/json_read.hpp"
+#include "util/atomic_write.hpp"
+#include "util/json_reader.hpp"
 
 namespace uavplan::plan {
 namespace {
@@ -66,54 +62,16 @@ std::string idx(const char* base, std::size_t i, const char* field) {
 // ---------------------------------------------------------------------------------------------
 // Reader helpers: every failure is an InputError(file, pointer, expectation).
 
-using mission::detail::child;
-using mission::detail::describe;
+using util::child;
+using util::describe;
 
-class Reader : public mission::detail::JsonReader {
+class Reader : public util::JsonReader {
  public:
   using JsonReader::JsonReader;
 
-  const json& object(const json& j, const std::string& pointer) const {
-    if (!j.is_object()) fail(pointer, "expected an object, got " + describe(j));
-    return j;
-  }
-  const json& array(const json& j, const std::string& pointer) const {
-    if (!j.is_array()) fail(pointer, "expected an array, got " + describe(j));
-    return j;
-  }
-  const json* find(const json& obj, const char* key) const {
-    const auto it = obj.find(key);
-    return it == obj.end() ? nullptr : &*it;
-  }
-  const json& require(const json& obj, const std::string& pointer, const char* key) const {
-    const json* v = find(obj, key);
-    if (v == nullptr) fail(pointer, std::string("missing required field \"") + key + "\"");
-    return *v;
-  }
-  double number(const json& j, const std::string& pointer) const {
-    if (!j.is_number()) fail(pointer, "expected a number, got " + describe(j));
-    const double v = j.get<double>();
-    if (!std::isfinite(v))
-      fail(pointer, "expected a number, got a number outside the range of a double");
-    return v;
-  }
-  std::uint64_t unsigned_integer(const json& j, const std::string& pointer) const {
-    if (!j.is_number_unsigned()) {
-      fail(pointer, "expected an integer in [0, 18446744073709551615], got " + describe(j));
-    }
-    return j.get<std::uint64_t>();
-  }
   int int32(const json& j, const std::string& pointer) const {
     return static_cast<int>(
         integer(j, pointer, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-  }
-  bool boolean(const json& j, const std::string& pointer) const {
-    if (!j.is_boolean()) fail(pointer, "expected true or false, got " + describe(j));
-    return j.get<bool>();
-  }
-  std::string string(const json& j, const std::string& pointer) const {
-    if (!j.is_string()) fail(pointer, "expected a string, got " + describe(j));
-    return j.get<std::string>();
   }
 };
 
@@ -224,33 +182,6 @@ Plan read_document(const Reader& r, const json& doc) {
   return plan;
 }
 
-/// Depth of nesting, checked before parsing into a DOM so that "[[[[…" cannot exhaust the stack.
-bool nesting_within(std::string_view text, int max_depth) {
-  int depth = 0;
-  bool in_string = false;
-  bool escape = false;
-  for (char ch : text) {
-    if (in_string) {
-      if (escape) {
-        escape = false;
-      } else if (ch == '\\') {
-        escape = true;
-      } else if (ch == '"') {
-        in_string = false;
-      }
-      continue;
-    }
-    if (ch == '"') {
-      in_string = true;
-    } else if (ch == '[' || ch == '{') {
-      if (++depth > max_depth) return false;
-    } else if (ch == ']' || ch == '}') {
-      --depth;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string plan_to_json(const Plan& plan) {
@@ -328,85 +259,15 @@ std::string plan_to_json(const Plan& plan) {
 
 void write_plan_atomic(const Plan& plan, const std::filesystem::path& file) {
   const std::string text = plan_to_json(plan);  // may throw before anything touches the disk
-  const std::filesystem::path dir =
-      file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  // Hidden sibling ".NAME.tmp-XXXXXX" (appended piecewise: GCC 12 warns falsely on "." + s).
-  std::string tmp_name(1, '.');
-  tmp_name.append(file.filename().string()).append(".tmp-XXXXXX");
-  std::string tmpl = (dir / tmp_name).string();
-  const auto fail = [&](const std::string& what, int err) {
-    throw std::system_error(err, std::generic_category(),
-                            "cannot write plan " + file.string() + ": " + what);
-  };
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) fail("cannot create a temporary file in " + dir.string(), errno);
-  const auto abandon = [&](const std::string& what) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    fail(what, err);
-  };
-  // mkstemp creates 0600; a plan is an ordinary document: 0644 (less the umask) like any file.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  if (::fchmod(fd, static_cast<mode_t>(0644) & ~mask) != 0) abandon("fchmod of " + tmpl);
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      abandon("write to " + tmpl);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) abandon("fsync of " + tmpl);
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    fail("close of " + tmpl, err);
-  }
-  if (::rename(tmpl.c_str(), file.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    fail("rename of " + tmpl, err);
-  }
-  // Make the rename itself durable; a failure here leaves a complete file, so it is not fatal.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  util::write_file_atomic(file, text, "plan ");
 }
 
 Plan parse_plan(std::string_view json_text, const std::filesystem::path& source_name) {
   const Reader r(source_name.string());
+  // Plans nest 4 levels (document, trajectory, waypoint, position); 16 leaves room and stops
+  // "[[[[…" from exhausting the stack.
   constexpr int max_depth = 16;
-  if (!nesting_within(json_text, max_depth)) {
-    r.fail("", "nesting deeper than " + std::to_string(max_depth) + " levels");
-  }
-  json doc;
-  try {
-    doc = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    // Byte offset → line and column for a human.
-    std::size_t line = 1, col = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, json_text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (json_text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    r.fail("", "not valid JSON (line " + std::to_string(line) + ", column " + std::to_string(col) +
-                   ")");
-  } catch (const json::exception& e) {
-    // nlohmann refuses numbers beyond a double's range (out_of_range 406, "1e400") while lexing.
-    std::string what = e.what();  // "[json.exception.out_of_range.406] number overflow ..."
-    if (const auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
-    r.fail("", "not a valid plan: " + what);
-  }
+  const json doc = util::parse_json_strict(json_text, r.file(), max_depth);
   return read_document(r, doc);
 }
 

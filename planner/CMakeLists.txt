@@ -3,5 +3,5 @@ add_library(uavplan_planner coarse_adapter.cpp macro_costs.cpp planner.cpp refin
 add_library(uavplan::planner ALIAS uavplan_planner)
 target_include_directories(uavplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavplan_planner PUBLIC uavplan::coarse uavplan::mission uavplan::plan
-                      PRIVATE uavplan::fine uavplan::channel uavplan::geometry
+                      PRIVATE uavplan::util uavplan::fine uavplan::channel uavplan::geometry
                               uavplan::warnings)

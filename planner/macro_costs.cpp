@@ -9,7 +9,7 @@
 
 #include "mission/uav_model.hpp"
 #include "planner/coarse_adapter.hpp"
-#include "planner/detail/parallel.hpp"
+#include "util/parallel.hpp"
 
 namespace uavplan::planner {
 
@@ -190,7 +190,7 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
 void compute_hub_fields(FineWorld& fw, const mission::Mission& m, unsigned threads) {
   fw.fields.assign(fw.maps.size(), CellFields{});
   const bool airborne = fw.air.has_value();
-  detail::parallel_for(fw.maps.size(), threads, [&](std::size_t i) {
+  util::parallel_for(fw.maps.size(), threads, [&](std::size_t i) {
     const bool here = airborne && fw.maps[i].cell == fw.air->cell;
     fw.fields[i] = compute_fields(fw.maps[i], m, airborne, here ? fw.air : std::nullopt);
   });

@@ -11,10 +11,10 @@
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "planner/coarse_adapter.hpp"
-#include "planner/detail/parallel.hpp"
 #include "planner/macro_costs.hpp"
 #include "planner/refine.hpp"
 #include "planner/trajectory.hpp"
+#include "util/parallel.hpp"
 
 namespace uavplan::planner {
 namespace {
@@ -247,7 +247,7 @@ class TwoLevelPlanning {
       progress("smooth", 0.0);
       std::vector<fine::SmoothResult> smoothed(pieces.size());
       const double top_m = m_.grid.altitudes_m.back();
-      detail::parallel_for(pieces.size(), opt_.threads, [&](std::size_t p) {
+      util::parallel_for(pieces.size(), opt_.threads, [&](std::size_t p) {
         if (pieces[p].points.size() < 3) return;
         smoothed[p] = fine::smooth_path(pieces[p].points, *space_, m_.uav, fine::SmoothParams{},
                                         fine::macro_bounds_W(m_.grid, pieces[p].cell, top_m));

@@ -3,24 +3,14 @@
 #include <algorithm>
 #include <optional>
 
+#include "util/seed.hpp"
+
 namespace uavplan::planner {
 
 using geometry::GridSpec;
 using geometry::MacroCell;
 using geometry::Move;
 using geometry::Voxel;
-
-namespace {
-
-// splitmix64: independent, well-mixed seeds for every fine query (deterministic).
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (a + 1) + 0xBF58476D1CE4E5B9ULL * (b + 7);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
 
 Refinement RouteRefiner::refine(const RouteCells& route) {
   Refinement out;
@@ -143,7 +133,7 @@ void RouteRefiner::forward_pass(const RouteCells& route, const Targets& t, Refin
 fine::FinePath RouteRefiner::solve(const fine::FineVoxelMap& map, const fine::FineQuery& q,
                                    std::size_t i, std::uint64_t part) {
   fine::FinePath p =
-      fine::solve_fine(map, q, uav_, method_, fine::FineQParams{}, mix_seed(seed_, i, part));
+      fine::solve_fine(map, q, uav_, method_, fine::FineQParams{}, util::mix_seed(seed_, i, part));
   if (method_ == mission::FineMethod::q && !p.converged) {
     // The learner ran out of budget: take the reference answer and count it (reported).
     ++fallbacks_;

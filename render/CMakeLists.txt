@@ -18,4 +18,4 @@ target_include_directories(uavplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 # Never OpenGL::GL / libGL: glvnd would take every gl call and render black (DEPENDENCIES.md).
 target_link_libraries(uavplan_render
   PUBLIC uavplan::mission uavplan::plan uavplan::geometry uavplan::channel
-  PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO uavplan::octomap uavplan::warnings)
+  PRIVATE uavplan::util PkgConfig::OSMESA PkgConfig::CAIRO uavplan::warnings)

@@ -1,13 +1,14 @@
 #include "render/detail/canvas.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <system_error>
+
+#include "util/atomic_write.hpp"
 
 namespace uavplan::render::detail {
 
@@ -184,20 +185,18 @@ void Canvas::image(std::span<const std::uint32_t> rgb, int w, int h, double x, d
 
 void Canvas::write_png(const std::filesystem::path& png) const {
   cairo_surface_flush(surface_);
-  std::filesystem::path tmp = png;
-  tmp += ".tmp." + std::to_string(::getpid());
-  const cairo_status_t st = cairo_surface_write_to_png(surface_, tmp.c_str());
+  // Encode in memory, then one atomic write: two renders of the same path never interleave.
+  std::string bytes;
+  const cairo_write_func_t append = [](void* closure, const unsigned char* data,
+                                       unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  const cairo_status_t st = cairo_surface_write_to_png_stream(surface_, append, &bytes);
   if (st != CAIRO_STATUS_SUCCESS) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + png.string() + ": " + cairo_status_to_string(st));
+    throw std::runtime_error("cannot encode " + png.string() + ": " + cairo_status_to_string(st));
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, png, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + png.string() + ": rename failed");
-  }
+  util::write_file_atomic(png, bytes);
 }
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {

@@ -197,8 +197,10 @@ std::vector<Case> cases() {
          m["power_stations"][1] = {2, 20};
        }),
        "/power_stations/1/1: expected an integer in [0, 19], got 20"},
-      {"DefaultDestinationOutsideSmallGrid", raw(R"({"grid": {"rows": 5, "cols": 5}})"),
-       "missing field \"destination\": its default [14, 14] lies outside the 5×5 grid"},
+      {"MissingStart", raw(R"({"grid": {"rows": 5, "cols": 5}})"),
+       "/start: required field missing"},
+      {"MissingDestination", raw(R"({"grid": {"rows": 5, "cols": 5}, "start": [0, 0]})"),
+       "/destination: required field missing"},
       {"StartOnNoFlyCell", mutate([](json& m) {
          m["no_fly_cells"].push_back({1, 1});
        }),
@@ -339,6 +341,30 @@ TEST(BadMissionFile, OctomapIsADirectory) {
   EXPECT_EQ(r.err, file.string() +
                        ": /octomap: expected an OctoMap file, got \"maps\" (resolved to " +
                        (dir.path() / "maps").string() + "): a directory\n");
+}
+
+TEST(BadMissionFile, CorruptOctomapIsExitTwoForEveryCommandThatReadsTheMission) {
+  TempDir dir;
+  const auto bt = dir.write("w.bt", "not an octree");
+  json m = spec_example();
+  m["octomap"] = "w.bt";
+  const auto file = dir.write("m.json", m.dump());
+  const auto plan = dir.write("p.json", "{}");
+  const std::string line = file.string() +
+                           ": /octomap: expected an OctoMap .bt or .ot file, got \"w.bt\" "
+                           "(resolved to " +
+                           bt.string() + "): not a readable OctoMap binary (.bt) file\n";
+  const std::vector<std::vector<std::string>> commands = {
+      {"validate", file.string()},
+      {"plan", file.string(), "-o", (dir.path() / "out.json").string()},
+      {"verify", file.string(), plan.string()},
+      {"render", file.string(), plan.string(), "-o", (dir.path() / "img").string()}};
+  for (const auto& args : commands) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.code, 2) << args[0];
+    EXPECT_EQ(r.err, line) << args[0];
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out.json"));
 }
 
 TEST(BadMissionFile, OctomapEmptyString) {

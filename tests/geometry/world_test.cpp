@@ -158,8 +158,8 @@ TEST(World, BadInputThrows) {
   try {
     World(small_grid(), {}, {}, std::filesystem::path("/nonexistent/world.bt"));
     FAIL() << "expected a throw";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/world.bt"), std::string::npos);
+  } catch (const OctomapFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/world.bt: no such file");
   }
 }
 
@@ -266,8 +266,9 @@ TEST_F(OctomapFile, JunkFileIsRejectedWithItsName) {
   try {
     World(small_grid(), {}, {}, file);
     FAIL() << "expected a throw";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("junk.bt"), std::string::npos) << e.what();
+  } catch (const OctomapFileError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ": not a readable OctoMap binary (.bt) file");
+    EXPECT_EQ(e.reason(), "not a readable OctoMap binary (.bt) file");
   }
 }
 

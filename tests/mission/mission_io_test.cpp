@@ -3,11 +3,13 @@
 // folder, InputError's parts, and the battery range in macro moves (SPEC --coarse-only).
 #include "mission/mission_io.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "geometry/world.hpp"
 #include "tests/mission/test_support.hpp"
 
 namespace {
@@ -21,8 +23,8 @@ using uavplan::testing::spec_example;
 using uavplan::testing::TempDir;
 namespace geometry = uavplan::geometry;
 
-TEST(MissionReader, EmptyObjectTakesEveryDefault) {
-  const Mission m = parse_mission("{}", "m.json");
+TEST(MissionReader, OnlyTheEndpointsGivenTakesEveryDefault) {
+  const Mission m = parse_mission(R"({"start": [1, 1], "destination": [14, 14]})", "m.json");
   const Mission d;  // mission.hpp's initialisers are the documented defaults
   EXPECT_EQ(m.name, "mission");
   EXPECT_EQ(m.seed, 1u);
@@ -65,7 +67,8 @@ TEST(MissionReader, EmptyObjectTakesEveryDefault) {
 
 TEST(MissionReader, PartialObjectsKeepTheOtherDefaults) {
   const Mission m = parse_mission(
-      R"({"uav": {"speed_mps": 10}, "grid": {"fine": {"cols": 8}}, "coarse": {"rewards": {"no_fly": -50}},
+      R"({"start": [1, 1], "destination": [14, 14], "uav": {"speed_mps": 10},
+          "grid": {"fine": {"cols": 8}}, "coarse": {"rewards": {"no_fly": -50}},
           "base_stations": [{"id": "x", "position_m": [1, 2, 3]}]})",
       "m.json");
   EXPECT_EQ(m.uav.speed_mps, 10.0);
@@ -132,7 +135,9 @@ TEST(MissionReader, LargestSeedAndBoundaryValuesAccepted) {
 
 TEST(MissionReader, RelativeOctomapResolvedAgainstMissionFolder) {
   TempDir dir;
-  dir.write("maps/world.bt", "not parsed here: geometry/ loads it");
+  std::filesystem::create_directories(dir.path() / "maps");
+  const geometry::Box box{{10, 10, 0}, {12, 12, 4}};
+  geometry::write_boxes_octomap(dir.path() / "maps/world.bt", {&box, 1}, 1.0);
   json j = spec_example();
   j["octomap"] = "../maps/world.bt";
   const auto file = dir.write("missions/m.json", j.dump());
@@ -144,12 +149,56 @@ TEST(MissionReader, RelativeOctomapResolvedAgainstMissionFolder) {
 
 TEST(MissionReader, AbsoluteOctomapKeptAsIs) {
   TempDir dir;
-  const auto bt = dir.write("w.bt", "x");
+  const auto bt = dir.path() / "w.bt";
+  const geometry::Box box{{10, 10, 0}, {12, 12, 4}};
+  geometry::write_boxes_octomap(bt, {&box, 1}, 1.0);
   json j = spec_example();
   j["octomap"] = bt.string();
   const Mission m = parse_mission(j.dump(), "/nonexistent/folder/m.json");
   ASSERT_TRUE(m.octomap_path.has_value());
   EXPECT_EQ(*m.octomap_path, bt);
+}
+
+TEST(MissionReader, ACorruptOctomapIsBadInputAtReadTime) {
+  TempDir dir;
+  const auto bt = dir.write("w.bt", "# Octomap OcTree binary file\nthis is not one\n");
+  json j = spec_example();
+  j["octomap"] = "w.bt";
+  const auto file = dir.write("m.json", j.dump());
+  try {
+    (void)read_mission(file);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/octomap");
+    EXPECT_EQ(e.message(), "expected an OctoMap .bt or .ot file, got \"w.bt\" (resolved to " +
+                               bt.string() + "): not a readable OctoMap binary (.bt) file");
+  }
+  j["octomap"] = dir.write("w.txt", "x").string();
+  try {
+    (void)parse_mission(j.dump(), file);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/octomap");
+    EXPECT_THAT(e.message(), ::testing::EndsWith(": a file name ending in neither .bt nor .ot"));
+  }
+}
+
+TEST(MissionReader, StartAndDestinationAreRequired) {
+  json j = spec_example();
+  j.erase("destination");
+  try {
+    (void)parse_mission(j.dump(), "m.json");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "m.json: /destination: required field missing");
+  }
+  j.erase("start");
+  try {
+    (void)parse_mission(j.dump(), "m.json");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "m.json: /start: required field missing");
+  }
 }
 
 TEST(MissionReader, InputErrorCarriesFilePointerAndMessage) {

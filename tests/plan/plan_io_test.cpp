@@ -219,8 +219,9 @@ TEST(PlanIo, ReadErrorsNameThePointer) {
     // A number beyond a double's range is refused while parsing: an InputError, not a crash.
     const auto e =
         error_of(edited("\"battery\": 0.785, \"event\"", "\"battery\": 1e400, \"event\""));
-    EXPECT_EQ(e.pointer(), "");
-    EXPECT_EQ(e.message(), "not a valid plan: number overflow parsing '1e400'");
+    EXPECT_EQ(e.pointer(), "/trajectory/3/battery");
+    EXPECT_EQ(e.message(),
+              "expected a finite number (magnitude at most 1.7976931348623157e308), got 1e400");
   }
   {
     const auto e =
@@ -263,11 +264,18 @@ TEST(PlanIo, ReadErrorsNameThePointer) {
   {
     const auto e = error_of("{\"mission\": \"m\",\n \"feasible\": tru }");
     EXPECT_EQ(e.pointer(), "");
-    EXPECT_THAT(e.message(), StartsWith("not valid JSON (line 2"));
+    EXPECT_THAT(e.message(), StartsWith("not valid JSON: "));
+    EXPECT_THAT(e.message(), HasSubstr("line 2"));
   }
   {
     const auto e = error_of(std::string(100, '[') + std::string(100, ']'));
-    EXPECT_THAT(e.message(), HasSubstr("nesting deeper"));
+    EXPECT_THAT(e.message(), HasSubstr("expected at most 16 levels of nested arrays/objects"));
+  }
+  {
+    // The shared strict reader: a key given twice is refused, not silently the last one.
+    const auto e = error_of("{\"mission\": \"m\", \"feasible\": false, \"feasible\": true}");
+    EXPECT_EQ(e.pointer(), "/feasible");
+    EXPECT_EQ(e.message(), "expected each field once, got \"feasible\" twice");
   }
   {
     // The methods are SPEC's names (the planner's enums), as the mission reader has them.

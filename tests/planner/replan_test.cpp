@@ -1,4 +1,4 @@
-// Re-planning on a changed map (issue #5 §5, planner/replan.hpp): the coarse additions it needs
+// Re-planning on a changed map (planner/replan.hpp, docs/replan.md): the coarse additions it needs
 // (mid-flight start, warm start) against the exact solver, then the whole re-plan on the small
 // in-code mission: a zone or a no-fly cell appears across the planned route at T, a station
 // moves. Each case checks that the change mattered (the old plan fails verify after T against
@@ -306,7 +306,7 @@ TEST(ReplanUpdate, BadUpdatesNameTheFieldAndTheExpectation) {
       HasSubstr("/add_obstacles/0/max_m/0: expected a value"));
   EXPECT_THAT(update_error("{ \"add_obstacles\": 3 }"),
               HasSubstr("/add_obstacles: expected an array"));
-  EXPECT_THAT(update_error("{"), HasSubstr("u.json: expected JSON text"));
+  EXPECT_THAT(update_error("{"), HasSubstr("u.json: not valid JSON: "));
 }
 
 TEST(ReplanUpdate, ApplyChangesOnlyWhatItSays) {

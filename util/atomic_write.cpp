@@ -1,4 +1,4 @@
-#include "export/detail/atomic_write.hpp"
+#include "util/atomic_write.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,33 +8,36 @@
 #include <string>
 #include <system_error>
 
-namespace uavplan::exporter::detail {
+namespace uavplan::util {
 
-void write_text_atomic(const std::filesystem::path& file, std::string_view text) {
+void write_file_atomic(const std::filesystem::path& file, std::string_view bytes,
+                       std::string_view what) {
   const std::filesystem::path dir =
       file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  // Hidden sibling ".NAME.tmp-XXXXXX" (appended piecewise: GCC 12 warns falsely on "." + s).
   std::string tmp_name(1, '.');
   tmp_name.append(file.filename().string()).append(".tmp-XXXXXX");
   std::string tmpl = (dir / tmp_name).string();
-  const auto fail = [&](const std::string& what, int err) {
-    throw std::system_error(err, std::generic_category(),
-                            "cannot write " + file.string() + ": " + what);
+  const auto fail = [&](const std::string& step, int err) {
+    std::string msg("cannot write ");
+    msg.append(what).append(file.string()).append(": ").append(step);
+    throw std::system_error(err, std::generic_category(), msg);
   };
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) fail("cannot create a temporary file in " + dir.string(), errno);
-  const auto abandon = [&](const std::string& what) {
+  const auto abandon = [&](const std::string& step) {
     const int err = errno;
     ::close(fd);
     ::unlink(tmpl.c_str());
-    fail(what, err);
+    fail(step, err);
   };
-  // mkstemp creates 0600; an exported plan is an ordinary document: 0644 less the umask.
+  // mkstemp creates 0600; an output is an ordinary document: 0644 (less the umask).
   const mode_t mask = ::umask(0);
   ::umask(mask);
   if (::fchmod(fd, static_cast<mode_t>(0644) & ~mask) != 0) abandon("fchmod of " + tmpl);
   std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
       abandon("write to " + tmpl);
@@ -60,4 +63,4 @@ void write_text_atomic(const std::filesystem::path& file, std::string_view text)
   }
 }
 
-}  // namespace uavplan::exporter::detail
+}  // namespace uavplan::util
