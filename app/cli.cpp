@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/errors.hpp"
 #include "app/plan_commands.hpp"
 #include "mission/mission.hpp"
 
@@ -163,17 +164,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (replan_cmd->parsed()) return cmd_replan(replan, out, err);
     if (render_cmd->parsed()) return cmd_render(render, out, err);
     if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
-  } catch (const mission::InputError& e) {
-    err << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::system_error& e) {
-    // Output files that cannot be written (filesystem_error is a system_error): bad input, one
-    // line.
-    err << "uavplan: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    err << "uavplan: internal error: " << e.what() << '\n';
-    return kExitInternal;
+  } catch (...) {
+    return report_current_exception(err);
   }
   err << "uavplan: usage error: no subcommand given (run 'uavplan --help')\n";
   return kExitBadInput;

@@ -1,13 +1,12 @@
 // The 3D mission image: scene construction from a mission and plan, the two cameras, the GL
 // pass (detail/scene) and the cairo overlay (title, legend, colour bar, event markers).
-#include <octomap/OcTree.h>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "geometry/world.hpp"
 #include "render/detail/canvas.hpp"
 #include "render/detail/gl_context.hpp"
 #include "render/detail/scene.hpp"
@@ -126,19 +125,14 @@ Eigen::Vector3f model_point(const Eigen::Vector3d& p_W, double exaggeration) {
 
 void add_octomap(const mission::Mission& m, const RenderOptions& o, Scene& scene) {
   if (!o.show_octomap || !m.octomap_path) return;
-  octomap::OcTree tree(0.1);
-  if (!tree.readBinary(m.octomap_path->string())) {
-    throw std::runtime_error("render: cannot read OctoMap " + m.octomap_path->string());
-  }
+  // Read through geometry::World, the project's one OctoMap reader (.bt and .ot).
+  const geometry::World world(m.grid, {}, {}, m.octomap_path);
   const Rgba color = Rgba::of(o.palette.obstacle);
   std::size_t drawn = 0;
-  for (auto it = tree.begin_leafs(); it != tree.end_leafs() && drawn < o.max_octomap_voxels; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const double h = 0.5 * it.getSize();
-    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
-    scene.add_box(scene.opaque,
-                  model_point(c - Eigen::Vector3d::Constant(h), o.vertical_exaggeration),
-                  model_point(c + Eigen::Vector3d::Constant(h), o.vertical_exaggeration), color);
+  for (const geometry::Box& b : world.octomap_occupied_boxes()) {
+    if (drawn >= o.max_octomap_voxels) break;
+    scene.add_box(scene.opaque, model_point(b.min_m, o.vertical_exaggeration),
+                  model_point(b.max_m, o.vertical_exaggeration), color);
     ++drawn;
   }
 }
