@@ -1,11 +1,19 @@
 # uavplan_app_cli: everything of the CLI but main(), so tests can call run_cli in-process.
 # CLI11 is included by cli.cpp only (slow to compile).
-add_library(uavplan_app_cli cli.cpp errors.cpp cmd_validate.cpp cmd_plan.cpp cmd_replan.cpp cmd_sweep.cpp)
+add_library(uavplan_app_cli
+  cli.cpp
+  errors.cpp
+  cmd_validate.cpp
+  cmd_plan.cpp
+  cmd_radio.cpp
+  cmd_replan.cpp
+  cmd_sweep.cpp)
 add_library(uavplan::app_cli ALIAS uavplan_app_cli)
 target_include_directories(uavplan_app_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uavplan_app_cli PUBLIC uavplan::util uavplan::mission uavplan::channel uavplan::geometry
-                      PRIVATE uavplan::planner uavplan::plan uavplan::render uavplan::coarse
-                              CLI11::CLI11 uavplan::warnings)
+target_link_libraries(uavplan_app_cli
+  PUBLIC uavplan::util uavplan::mission uavplan::channel uavplan::geometry
+  PRIVATE uavplan::planner uavplan::plan uavplan::render uavplan::coarse uavplan::libcsv
+          CLI11::CLI11 uavplan::warnings)
 
 add_executable(uavplan main.cpp)
 target_link_libraries(uavplan PRIVATE uavplan::app_cli uavplan::warnings)

@@ -93,6 +93,16 @@ CLI::App* add_render(CLI::App& app, RenderCliOptions& o) {
   return sub;
 }
 
+CLI::App* add_radio(CLI::App& app, RadioCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "radio", "Per point: the best base station and every quantity of the coverage rule");
+  sub->add_option("MISSION", o.mission, "mission JSON file (stations and radio model)")->required();
+  sub->add_option("--points", o.points, "CSV with the header x_m,y_m,z_m")->required();
+  sub->add_option("-o,--output", o.output, "output CSV (default: stdout)");
+  sub->add_flag("-q,--quiet", o.quiet, "no summary line on stderr");
+  return sub;
+}
+
 CLI::App* add_sweep(CLI::App& app, SweepCliOptions& o) {
   CLI::App* sub = app.add_subcommand(
       "sweep",
@@ -130,6 +140,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CLI::App* render_cmd = add_render(app, render);
   SweepCliOptions sweep;
   CLI::App* sweep_cmd = add_sweep(app, sweep);
+  RadioCliOptions radio;
+  CLI::App* radio_cmd = add_radio(app, radio);
 
   // CLI11 reports an unknown first word as "A subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -164,6 +176,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (replan_cmd->parsed()) return cmd_replan(replan, out, err);
     if (render_cmd->parsed()) return cmd_render(render, out, err);
     if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
+    if (radio_cmd->parsed()) return cmd_radio(radio, out, err);
   } catch (...) {
     return report_current_exception(err);
   }

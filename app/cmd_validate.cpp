@@ -143,7 +143,16 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     << " cells (SPEC: 800/60 m/s gives 10, 13.333 m/s gives 9)\n";
   o << "radio       carrier " << val(m.radio.carrier_hz / 1e9) << " GHz, noise "
     << val(m.radio.noise_dbm) << " dBm, min SNR " << val(m.radio.min_snr_db) << " dB, min SINR "
-    << (m.radio.min_sinr_db ? val(*m.radio.min_sinr_db) + " dB" : std::string("none")) << "\n";
+    << (m.radio.min_sinr_db ? val(*m.radio.min_sinr_db) + " dB" : std::string("none"));
+  const bool antennas = std::any_of(m.base_stations.begin(), m.base_stations.end(),
+                                    [](const auto& s) { return s.antenna.has_value(); });
+  if (m.radio.model != channel::RadioModel::free_space || antennas) {
+    // Free-space missions keep their summary unchanged; the others say what decides coverage.
+    o << ", model " << channel::to_string(m.radio.model)
+      << " (covered: p >= " << val(m.radio.min_coverage_probability) << ")"
+      << (antennas ? ", sector antennas on some stations" : "");
+  }
+  o << "\n";
   o << "planning    coarse " << mission::to_string(m.coarse.method) << " (" << m.coarse.episodes
     << " episodes, gamma " << val(m.coarse.gamma) << ", alpha " << val(m.coarse.alpha) << "), fine "
     << mission::to_string(m.fine.method) << "\n";
@@ -166,6 +175,11 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     o << "            (covered area sampled at " << cs.samples_x << " x " << cs.samples_y
       << (cs.subsampled ? " regularly spaced fine-cell centres" : " fine-cell centres")
       << " per altitude; none = disc empty at that altitude)\n";
+    if (m.radio.model != channel::RadioModel::free_space || antennas) {
+      o << "            (the radii are eq. 1's free-space, isotropic discs; the covered area is "
+           "the "
+           "mission's model)\n";
+    }
   }
   out << o.str();
   return kExitOk;

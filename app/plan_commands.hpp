@@ -81,4 +81,13 @@ struct SweepCliOptions {
 };
 int cmd_sweep(const SweepCliOptions& o, std::ostream& out, std::ostream& err);
 
+/// `uavplan radio MISSION --points POINTS.csv [-o OUT.csv]` (SPEC "Radio models").
+struct RadioCliOptions {
+  std::filesystem::path mission;
+  std::filesystem::path points;
+  std::optional<std::filesystem::path> output;  ///< none: the CSV goes to stdout
+  bool quiet{false};
+};
+int cmd_radio(const RadioCliOptions& o, std::ostream& out, std::ostream& err);
+
 }  // namespace uavplan::app

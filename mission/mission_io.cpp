@@ -221,8 +221,19 @@ std::filesystem::path read_octomap(const Reader& r, const json& j,
 
 channel::RadioParams read_radio(const Reader& r, const json& j) {
   const Obj o(r, j, "/radio",
-              {"carrier_hz", "bandwidth_hz", "noise_dbm", "min_snr_db", "min_sinr_db"});
+              {"carrier_hz", "bandwidth_hz", "noise_dbm", "min_snr_db", "min_sinr_db", "model",
+               "min_coverage_probability"});
   channel::RadioParams radio;
+  if (const json* v = o.find("model")) {
+    const auto model = v->is_string() ? channel::parse_radio_model(v->get_ref<const std::string&>())
+                                      : std::nullopt;
+    if (!model) {
+      r.fail(o.at("model"),
+             "expected \"free_space\", \"3gpp-uma-av\", \"3gpp-umi-av\" or \"3gpp-rma-av\", got " +
+                 describe(*v));
+    }
+    radio.model = *model;
+  }
   auto opt = [&](const char* key, double& field, const Range& range) {
     if (const json* v = o.find(key)) field = r.number(*v, o.at(key), range);
   };
@@ -230,6 +241,7 @@ channel::RadioParams read_radio(const Reader& r, const json& j) {
   opt("bandwidth_hz", radio.bandwidth_hz, {0.0, 1e12, true, false, "Hz"});
   opt("noise_dbm", radio.noise_dbm, {-200.0, 30.0, false, false, "dBm"});
   opt("min_snr_db", radio.min_snr_db, {-50.0, 100.0, false, false, "dB"});
+  opt("min_coverage_probability", radio.min_coverage_probability, {0.0, 1.0, true, false, ""});
   if (const json* v = o.find("min_sinr_db")) {
     const Range range{-50.0, 100.0, false, false, "dB"};
     if (v->is_null()) {
@@ -244,13 +256,33 @@ channel::RadioParams read_radio(const Reader& r, const json& j) {
   return radio;
 }
 
+/// SPEC "Radio models": a 3GPP sector antenna (TR 38.901 element times a vertical array).
+channel::SectorAntenna read_antenna(const Reader& r, const json& j, const std::string& p) {
+  const Obj o(r, j, p, {"type", "azimuth_deg", "downtilt_deg", "elements"});
+  const json& type = o.require("type");
+  if (!type.is_string() || type.get_ref<const std::string&>() != "3gpp-sector") {
+    r.fail(o.at("type"), "expected \"3gpp-sector\", got " + describe(type));
+  }
+  channel::SectorAntenna a;
+  if (const json* v = o.find("azimuth_deg")) {
+    a.azimuth_deg = r.number(*v, o.at("azimuth_deg"), {0.0, 360.0, false, true, "degrees"});
+  }
+  if (const json* v = o.find("downtilt_deg")) {
+    a.downtilt_deg = r.number(*v, o.at("downtilt_deg"), {-90.0, 90.0, false, false, "degrees"});
+  }
+  if (const json* v = o.find("elements")) {
+    a.elements = static_cast<int>(r.integer(*v, o.at("elements"), 1, 64));
+  }
+  return a;
+}
+
 std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json& j) {
   const std::string p = "/base_stations";
   r.array(j, p, "stations", MissionLimits::max_base_stations);
   std::vector<channel::BaseStation> stations;
   std::vector<std::pair<std::string, std::size_t>> ids;  // sorted (id, index) for duplicates
   for (std::size_t i = 0; i < j.size(); ++i) {
-    const Obj o(r, j[i], child(p, i), {"id", "type", "position_m", "tx_power_dbm"});
+    const Obj o(r, j[i], child(p, i), {"id", "type", "position_m", "tx_power_dbm", "antenna"});
     channel::BaseStation s;
     s.id = r.string(o.require("id"), o.at("id"), 64);
     for (std::size_t k = 0; k < stations.size(); ++k) {
@@ -281,6 +313,7 @@ std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json
     if (const json* v = o.find("tx_power_dbm")) {
       s.tx_power_dbm = r.number(*v, o.at("tx_power_dbm"), {-30.0, 60.0, false, false, "dBm"});
     }
+    if (const json* v = o.find("antenna")) s.antenna = read_antenna(r, *v, o.at("antenna"));
     stations.push_back(std::move(s));
   }
   return stations;

@@ -50,6 +50,9 @@ Verifier::Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions
                    ? 0.0
                    : *std::max_element(g_.altitudes_m.begin(), g_.altitudes_m.end());
   r_ = m.uav.safety_radius_m;
+  paper_radio_ = m.radio.model == channel::RadioModel::free_space &&
+                 std::none_of(m.base_stations.begin(), m.base_stations.end(),
+                              [](const channel::BaseStation& s) { return s.antenna.has_value(); });
   for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
     const auto& b = m.obstacles[i];
     box_bins_.add(static_cast<int>(i), b.min_m.x(), b.min_m.y(), b.max_m.x(), b.max_m.y(), r_);

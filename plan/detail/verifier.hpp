@@ -99,6 +99,9 @@ class Verifier {
   const geometry::GridSpec& g_;
   std::vector<std::uint8_t> no_fly_;
   double max_alt_m_{0.0};
+  /// Free space with isotropic stations: the paper's SNR rule (link_at); otherwise coverage
+  /// probability (radio_3gpp).
+  bool paper_radio_{true};
   double r_{0.0};
   Bins box_bins_, zone_bins_;
   std::unique_ptr<OctomapObstacles> octomap_;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "plan/detail/models.hpp"
+#include "plan/detail/radio_3gpp.hpp"
 #include "plan/detail/verifier.hpp"
 
 namespace uavplan::plan::detail {
@@ -60,7 +61,16 @@ void Verifier::test_point(const Vec3& p, const std::vector<int>& boxes,
            num(d) + " m from an occupied OctoMap voxel, safety radius " + num(r_) + " m"});
     }
   }
-  if (!skip_coverage && !m_.base_stations.empty()) {
+  if (!skip_coverage && !m_.base_stations.empty() && !paper_radio_) {
+    // A 3GPP model or a sector antenna: coverage probability, the verifier's own TR 36.777 code.
+    const RadioLink l = radio_link_at(m_.base_stations, m_.radio, p, o_.coverage_tol_db);
+    if (!l.covered) {
+      const auto& id = m_.base_stations[static_cast<std::size_t>(l.best)].id;
+      out.push_back({ViolationKind::coverage,
+                     "best server " + id + ": coverage probability " + num(l.p_covered) +
+                         " < min_coverage_probability " + num(m_.radio.min_coverage_probability)});
+    }
+  } else if (!skip_coverage && !m_.base_stations.empty()) {
     const Link l = link_at(m_.base_stations, m_.radio, p, o_.coverage_tol_db);
     if (!l.covered) {
       const auto& id = m_.base_stations[static_cast<std::size_t>(l.best)].id;

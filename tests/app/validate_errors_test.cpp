@@ -95,7 +95,7 @@ std::vector<Case> cases() {
        "/fine/learning_rate: unknown field; expected one of: method"},
       {"UnknownFieldEscaped", mutate([](json& m) { m["radio"]["a/b~c"] = 1; }),
        "/radio/a~1b~0c: unknown field; expected one of: carrier_hz, bandwidth_hz, noise_dbm, "
-       "min_snr_db, min_sinr_db"},
+       "min_snr_db, min_sinr_db, model, min_coverage_probability"},
       // --- wrong types, NaN-ish and out-of-range numbers
       {"SpeedString", mutate([](json& m) { m["uav"]["speed_mps"] = "fast"; }),
        "/uav/speed_mps: expected a number in (0, 1000] m/s, got \"fast\""},

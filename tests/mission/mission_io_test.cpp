@@ -201,6 +201,53 @@ TEST(MissionReader, StartAndDestinationAreRequired) {
   }
 }
 
+TEST(MissionReader, RadioModelThresholdAndSectorAntennas) {
+  json j = spec_example();
+  j["radio"]["model"] = "3gpp-rma-av";
+  j["radio"]["min_coverage_probability"] = 0.95;
+  j["base_stations"][0]["antenna"] = {
+      {"type", "3gpp-sector"}, {"azimuth_deg", 120}, {"downtilt_deg", 8}, {"elements", 4}};
+  j["base_stations"][1]["antenna"] = {{"type", "3gpp-sector"}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  EXPECT_EQ(m.radio.model, uavplan::channel::RadioModel::rma_av);
+  EXPECT_EQ(m.radio.min_coverage_probability, 0.95);
+  ASSERT_TRUE(m.base_stations[0].antenna.has_value());
+  EXPECT_EQ(m.base_stations[0].antenna->azimuth_deg, 120.0);
+  EXPECT_EQ(m.base_stations[0].antenna->downtilt_deg, 8.0);
+  EXPECT_EQ(m.base_stations[0].antenna->elements, 4);
+  ASSERT_TRUE(m.base_stations[1].antenna.has_value());  // SPEC defaults: 0°, 10°, 8 elements
+  EXPECT_EQ(m.base_stations[1].antenna->azimuth_deg, 0.0);
+  EXPECT_EQ(m.base_stations[1].antenna->downtilt_deg, 10.0);
+  EXPECT_EQ(m.base_stations[1].antenna->elements, 8);
+  EXPECT_FALSE(parse_mission(spec_example().dump(), "m.json").base_stations[0].antenna);
+
+  const auto error_of = [](const json& doc) {
+    try {
+      (void)parse_mission(doc.dump(), "m.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  json bad = spec_example();
+  bad["radio"]["model"] = "3gpp-uma";
+  EXPECT_EQ(error_of(bad),
+            "m.json: /radio/model: expected \"free_space\", \"3gpp-uma-av\", \"3gpp-umi-av\" or "
+            "\"3gpp-rma-av\", got \"3gpp-uma\"");
+  bad = spec_example();
+  bad["radio"]["min_coverage_probability"] = 0;
+  EXPECT_EQ(error_of(bad),
+            "m.json: /radio/min_coverage_probability: expected a number in (0, 1], got 0");
+  bad = spec_example();
+  bad["base_stations"][0]["antenna"] = {{"type", "dipole"}};
+  EXPECT_EQ(error_of(bad),
+            "m.json: /base_stations/0/antenna/type: expected \"3gpp-sector\", got \"dipole\"");
+  bad = spec_example();
+  bad["base_stations"][0]["antenna"] = {{"type", "3gpp-sector"}, {"elements", 0}};
+  EXPECT_EQ(error_of(bad),
+            "m.json: /base_stations/0/antenna/elements: expected an integer in [1, 64], got 0");
+}
+
 TEST(MissionReader, InputErrorCarriesFilePointerAndMessage) {
   try {
     parse_mission(R"({"uav": {"speed_mps": -1}})", "dir/m.json");

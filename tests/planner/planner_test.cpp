@@ -130,3 +130,41 @@ TEST(Planner, NoPowerStationInReachOfAWideGap) {
   EXPECT_FALSE(r.plan.feasible);
   EXPECT_FALSE(r.plan.reason.empty());
 }
+
+// 3GPP UMa-AV with a sector antenna (SPEC "Radio models"): the planner's no-fly voxels come from
+// the coverage probability (channel::CoverageField) and the verifier recomputes p with its own
+// TR 36.777 code (plan/detail/radio_3gpp): a plan of one must pass the other. With the stations
+// 26 dB weaker the same trajectory leaves coverage, and verify says where with p.
+TEST(Planner, ThreeGppMissionPlansAndVerifiesAndAWeakerMapFailsOnCoverageProbability) {
+  const auto mission_json = [](int g1_dbm, int g2_dbm) {
+    std::string j = fixtures::small_mission_json();
+    const auto swap = [&j](const std::string& from, const std::string& to) {
+      const auto at = j.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      j.replace(at, from.size(), to);
+    };
+    swap(R"("min_snr_db": 10 })",
+         R"("min_snr_db": 10, "model": "3gpp-uma-av", "min_coverage_probability": 0.9 })");
+    swap(R"("position_m": [1000, 1000, 25],
+                       "tx_power_dbm": 14 })",
+         R"("position_m": [1000, 1000, 25], "tx_power_dbm": )" + std::to_string(g1_dbm) +
+             R"(, "antenna": { "type": "3gpp-sector", "azimuth_deg": 45, "downtilt_deg": 5,
+                                   "elements": 4 } })");
+    swap(R"("position_m": [300, 300, 25],
+                       "tx_power_dbm": 10 })",
+         R"("position_m": [300, 300, 25], "tx_power_dbm": )" + std::to_string(g2_dbm) + "}");
+    return j;
+  };
+  const mission::Mission m = fixtures::parse(mission_json(46, 46));
+  ASSERT_EQ(m.radio.model, channel::RadioModel::uma_av);
+  ASSERT_TRUE(m.base_stations[0].antenna.has_value());
+  EXPECT_EQ(m.base_stations[0].antenna->elements, 4);
+  const auto r = run(m, mission::CoarseMethod::exact, mission::FineMethod::exact);
+  ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+  EXPECT_TRUE(plan::verify_plan(m, r.plan).ok()) << report_of(m, r.plan);
+
+  const mission::Mission weak = fixtures::parse(mission_json(20, 20));
+  const plan::VerifyReport report = plan::verify_plan(weak, r.plan);
+  EXPECT_GT(report.count(plan::ViolationKind::coverage), 0U);
+  EXPECT_THAT(report_of(weak, r.plan), HasSubstr("coverage probability"));
+}
