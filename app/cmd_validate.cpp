@@ -137,10 +137,25 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
   o << "octomap     " << (m.octomap_path ? m.octomap_path->string() : std::string("none")) << "\n";
 
   const int moves = mission::battery_range_moves(m.uav, m.grid.cell_m);
-  o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery) << ") x "
-    << val(u.speed_mps) << " m/s x " << val(u.endurance_s) << " s / " << val(g.cell_m)
-    << " m = " << num(mission::battery_range_cells(m.uav, m.grid.cell_m), 6)
-    << " cells (SPEC: 800/60 m/s gives 10, 13.333 m/s gives 9)\n";
+  if (u.energy_model == mission::EnergyModel::rotary_wing) {
+    const auto& rw = u.rotary_wing;
+    const double p_w = mission::propulsion_power_w(rw, u.speed_mps);
+    const double v_range = mission::max_range_speed_mps(rw);
+    o << "energy      rotary-wing (Zeng et al. 2019 eq. 12): P(" << val(u.speed_mps)
+      << " m/s) = " << num(p_w, 2)
+      << " W, hover P(0) = " << num(mission::propulsion_power_w(rw, 0.0), 2) << " W, climb "
+      << val(rw.mass_kg) << " kg x g; max-range speed " << num(v_range, 2) << " m/s ("
+      << num(mission::propulsion_power_w(rw, v_range) / v_range, 3) << " J/m vs "
+      << num(p_w / u.speed_mps, 3) << " J/m at the mission's speed)\n";
+    o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery) << ") x "
+      << val(rw.battery_wh) << " Wh / " << num(p_w / u.speed_mps, 3) << " J/m / " << val(g.cell_m)
+      << " m = " << num(mission::battery_range_cells(m.uav, m.grid.cell_m), 6) << " cells\n";
+  } else {
+    o << "battery     " << moves << " macro moves per charge: (1 - " << val(u.min_battery) << ") x "
+      << val(u.speed_mps) << " m/s x " << val(u.endurance_s) << " s / " << val(g.cell_m)
+      << " m = " << num(mission::battery_range_cells(m.uav, m.grid.cell_m), 6)
+      << " cells (SPEC: 800/60 m/s gives 10, 13.333 m/s gives 9)\n";
+  }
   o << "radio       carrier " << val(m.radio.carrier_hz / 1e9) << " GHz, noise "
     << val(m.radio.noise_dbm) << " dBm, min SNR " << val(m.radio.min_snr_db) << " dB, min SINR "
     << (m.radio.min_sinr_db ? val(*m.radio.min_sinr_db) + " dB" : std::string("none"));

@@ -113,8 +113,43 @@ geometry::GridSpec read_grid(const Reader& r, const json& j) {
 UavParams read_uav(const Reader& r, const json& j) {
   const Obj o(r, j, "/uav",
               {"speed_mps", "endurance_s", "min_battery", "climb_s_per_m", "safety_radius_m",
-               "recharge_s"});
+               "recharge_s", "energy_model", "rotary_wing"});
   UavParams u;
+  if (const json* v = o.find("energy_model")) {
+    const std::string name = v->is_string() ? v->get<std::string>() : std::string();
+    if (name == "linear") {
+      u.energy_model = EnergyModel::linear;
+    } else if (name == "rotary-wing") {
+      u.energy_model = EnergyModel::rotary_wing;
+    } else {
+      r.fail(o.at("energy_model"), "expected \"linear\" or \"rotary-wing\", got " + describe(*v));
+    }
+  }
+  if (const json* v = o.find("rotary_wing")) {
+    const Obj ro(r, *v, o.at("rotary_wing"),
+                 {"blade_profile_power_w", "induced_power_w", "tip_speed_mps",
+                  "mean_induced_velocity_mps", "fuselage_drag_ratio", "air_density_kg_m3",
+                  "rotor_solidity", "rotor_disc_area_m2", "mass_kg", "battery_wh"});
+    RotaryWingParams& w = u.rotary_wing;
+    auto rw = [&](const char* key, double& field, const Range& range) {
+      if (const json* x = ro.find(key)) field = r.number(*x, ro.at(key), range);
+    };
+    rw("blade_profile_power_w", w.blade_profile_power_w, {0.0, 1e6, false, false, "W"});
+    rw("induced_power_w", w.induced_power_w, {0.0, 1e6, false, false, "W"});
+    rw("tip_speed_mps", w.tip_speed_mps, {0.0, 1000.0, true, false, "m/s"});
+    rw("mean_induced_velocity_mps", w.mean_induced_velocity_mps, {0.0, 1000.0, true, false, "m/s"});
+    rw("fuselage_drag_ratio", w.fuselage_drag_ratio, {0.0, 100.0, false, false, ""});
+    rw("air_density_kg_m3", w.air_density_kg_m3, {0.0, 100.0, false, false, "kg/m^3"});
+    rw("rotor_solidity", w.rotor_solidity, {0.0, 1.0, false, false, ""});
+    rw("rotor_disc_area_m2", w.rotor_disc_area_m2, {0.0, 1000.0, false, false, "m^2"});
+    rw("mass_kg", w.mass_kg, {0.0, 1e5, false, false, "kg"});
+    rw("battery_wh", w.battery_wh, {0.0, 1e7, true, false, "Wh"});
+    if (!(w.blade_profile_power_w + w.induced_power_w > 0.0)) {
+      r.fail(ro.pointer(),
+             "expected blade_profile_power_w + induced_power_w > 0 (a UAV that "
+             "hovers for free cannot be planned), got 0");
+    }
+  }
   auto opt = [&](const char* key, double& field, const Range& range) {
     if (const json* v = o.find(key)) field = r.number(*v, o.at(key), range);
   };

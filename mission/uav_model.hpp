@@ -3,15 +3,15 @@
 // smoother's objective, the planner's hub fields, stitching and battery feedback, re-planning's
 // interpolated state and the CLI's battery range all call these functions.
 //
-// The model (linear in distance, the paper's §II "10 min of flight on a full battery"):
+// The default model (linear in distance, the paper's §II "10 min of flight on a full battery"):
 //   energy of flying length_m and climbing climb_m = (length_m / speed_mps + climb_m ·
 //   climb_s_per_m) / endurance_s, in full batteries; climb_m is the height gained (descending
 //   costs only its length); time = length_m / speed_mps (climbing costs energy, not time).
 // Take-off and landing are the vertical segments between the ground and the first altitude.
 // SPEC's --coarse-only accounting charges every macro move cell_m / (speed_mps · endurance_s).
 //
-// Every function takes the UavParams, so that another energy model (a field of UavParams that
-// these functions dispatch on) can replace the linear one without changing a caller. The
+// Every function takes the UavParams and dispatches on uav.energy_model: the rotary-wing model
+// (Zeng, Xu & Zhang 2019, eq. 12) replaces the linear one without changing a caller. The
 // independent verifier (plan/verify.cpp) keeps its own implementation on purpose; its tests
 // compare the two. Units: metres, seconds, full batteries.
 #pragma once
@@ -23,6 +23,45 @@
 
 namespace uavplan::mission {
 
+/// Which energy model a UAV flies under (mission `uav.energy_model`).
+enum class EnergyModel {
+  linear,       ///< SPEC's model above (the paper's 10 min of flight): the default
+  rotary_wing,  ///< Zeng, Xu & Zhang, IEEE TWC 2019, eq. (12), with m·g·Δh for climbing
+};
+
+/// Rotary-wing propulsion parameters: Zeng, Xu & Zhang, "Energy Minimization for Wireless
+/// Communication With Rotary-Wing UAV", IEEE TWC 2019, Table I (their 20 N UAV: 2.04 kg).
+/// battery_wh is ours (no value in the paper): a 89.2 Wh pack, a DJI Phantom 4's.
+struct RotaryWingParams {
+  double blade_profile_power_w{79.86};     ///< P0
+  double induced_power_w{88.63};           ///< Pi
+  double tip_speed_mps{120.0};             ///< U_tip
+  double mean_induced_velocity_mps{4.03};  ///< v0, in hover
+  double fuselage_drag_ratio{0.6};         ///< d0
+  double air_density_kg_m3{1.225};         ///< ρ
+  double rotor_solidity{0.05};             ///< s
+  double rotor_disc_area_m2{0.503};        ///< A
+  double mass_kg{2.04};                    ///< climbing pays m·g·Δh
+  double battery_wh{89.2};                 ///< a full battery
+};
+
+inline constexpr double kGravityMps2 = 9.80665;
+
+/// Zeng et al. eq. (12): the propulsion power at level speed V (m/s), in watts:
+/// P0·(1 + 3V²/U_tip²) + Pi·(sqrt(1 + V⁴/(4v0⁴)) − V²/(2v0²))^½ + ½·d0·ρ·s·A·V³.
+/// P(0) = P0 + Pi (hovering).
+inline double propulsion_power_w(const RotaryWingParams& r, double speed_mps) {
+  const double v2 = speed_mps * speed_mps;
+  const double v02 = r.mean_induced_velocity_mps * r.mean_induced_velocity_mps;
+  const double blade =
+      r.blade_profile_power_w * (1.0 + 3.0 * v2 / (r.tip_speed_mps * r.tip_speed_mps));
+  const double induced = r.induced_power_w *
+                         std::sqrt(std::sqrt(1.0 + v2 * v2 / (4.0 * v02 * v02)) - v2 / (2.0 * v02));
+  const double parasite = 0.5 * r.fuselage_drag_ratio * r.air_density_kg_m3 * r.rotor_solidity *
+                          r.rotor_disc_area_m2 * v2 * speed_mps;
+  return blade + induced + parasite;
+}
+
 /// UAV energy and motion parameters (SPEC mission `uav`).
 struct UavParams {
   double speed_mps{800.0 / 60.0};  ///< paper §II: 800 m/min
@@ -31,6 +70,8 @@ struct UavParams {
   double climb_s_per_m{0.05};      ///< extra energy (seconds of flight) per metre climbed
   double safety_radius_m{2.0};     ///< clearance to obstacles
   double recharge_s{0.0};          ///< paper: recharge time ignored
+  EnergyModel energy_model{EnergyModel::linear};
+  RotaryWingParams rotary_wing{};  ///< used when energy_model is rotary_wing
 };
 
 /// Tolerance on battery comparisons, in full batteries: energies are sums of floating point
@@ -40,10 +81,47 @@ struct UavParams {
 /// coarse::kBatteryTol; the planner checks that they agree.
 inline constexpr double kBatteryTolerance = 1e-9;
 
-/// Energy of flying length_m with climb_m of height gained (SPEC):
-/// (length_m / speed_mps + climb_m · climb_s_per_m) / endurance_s.
+/// Energy of flying length_m with climb_m of height gained, in full batteries.
+/// linear (SPEC): (length_m / speed_mps + climb_m · climb_s_per_m) / endurance_s.
+/// rotary_wing: (P(speed_mps) · length_m / speed_mps + m·g·climb_m) / (battery_wh · 3600): the
+/// segment flown at cruise speed, climbing paying the potential energy on top (vertical
+/// segments, take-off and landing included, are costed the same way; endurance_s and
+/// climb_s_per_m are not used).
 inline double flight_energy(const UavParams& uav, double length_m, double climb_m) {
+  if (uav.energy_model == EnergyModel::rotary_wing) {
+    const RotaryWingParams& r = uav.rotary_wing;
+    const double joules = propulsion_power_w(r, uav.speed_mps) * length_m / uav.speed_mps +
+                          r.mass_kg * kGravityMps2 * climb_m;
+    return joules / (r.battery_wh * 3600.0);
+  }
   return (length_m / uav.speed_mps + climb_m * uav.climb_s_per_m) / uav.endurance_s;
+}
+
+/// The level speed that flies farthest on a battery under rotary_wing: argmin P(V)/V over
+/// (0, 100] m/s, by golden-section search on the unimodal energy per metre (18.3 m/s with Zeng et
+/// al.'s Table I). For validate's summary: the planner flies at speed_mps.
+inline double max_range_speed_mps(const RotaryWingParams& r) {
+  const auto per_metre = [&r](double v) { return propulsion_power_w(r, v) / v; };
+  double lo = 0.1, hi = 100.0;
+  const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+  double a = hi - phi * (hi - lo), b = lo + phi * (hi - lo);
+  double fa = per_metre(a), fb = per_metre(b);
+  for (int i = 0; i < 200 && hi - lo > 1e-9; ++i) {
+    if (fa < fb) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - phi * (hi - lo);
+      fa = per_metre(a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + phi * (hi - lo);
+      fb = per_metre(b);
+    }
+  }
+  return 0.5 * (lo + hi);
 }
 
 /// Time of flying length_m: length_m / speed_mps (climbing costs energy, not time).
@@ -87,7 +165,17 @@ inline double landing_time_s(const UavParams& uav, double altitude_m) {
 /// SPEC writes it (flight_energy(cell_m, 0) is the same quantity but may round differently in
 /// the last bit).
 inline double macro_move_energy(const UavParams& uav, double cell_m) {
+  if (uav.energy_model == EnergyModel::rotary_wing) return flight_energy(uav, cell_m, 0.0);
   return cell_m / (uav.speed_mps * uav.endurance_s);
+}
+
+/// The seconds of level cruise a full battery holds: endurance_s (linear), battery_wh · 3600 /
+/// P(speed_mps) (rotary_wing). The coarse leaf charges a macro move cell_m / (speed_mps · this).
+inline double cruise_endurance_s(const UavParams& uav) {
+  if (uav.energy_model == EnergyModel::rotary_wing) {
+    return uav.rotary_wing.battery_wh * 3600.0 / propulsion_power_w(uav.rotary_wing, uav.speed_mps);
+  }
+  return uav.endurance_s;
 }
 /// Time of one macro move in the same accounting: cell_m / speed_mps.
 inline double macro_move_time_s(const UavParams& uav, double cell_m) {
@@ -97,7 +185,7 @@ inline double macro_move_time_s(const UavParams& uav, double cell_m) {
 /// Level distance a full battery flies down to min_battery: (1 − min_battery) · speed_mps ·
 /// endurance_s metres.
 inline double battery_range_m(const UavParams& uav) {
-  return (1.0 - uav.min_battery) * uav.speed_mps * uav.endurance_s;
+  return (1.0 - uav.min_battery) * uav.speed_mps * cruise_endurance_s(uav);
 }
 /// The same range in macro cells of cell_m.
 inline double battery_range_cells(const UavParams& uav, double cell_m) {

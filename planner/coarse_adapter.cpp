@@ -82,8 +82,9 @@ std::vector<std::uint8_t> uncovered_cells(const mission::Mission& m) {
 
 coarse::MacroMap mission_kinds_map(const mission::Mission& m) {
   const GridSpec& g = m.grid;
-  coarse::MacroMap map(g.rows, g.cols,
-                       coarse::UniformCosts{g.cell_m, m.uav.speed_mps, m.uav.endurance_s});
+  coarse::MacroMap map(
+      g.rows, g.cols,
+      coarse::UniformCosts{g.cell_m, m.uav.speed_mps, mission::cruise_endurance_s(m.uav)});
   map.set_endpoints(to_coarse(m.start), to_coarse(m.destination));
   for (const MacroCell& c : m.power_stations) {
     if (!endpoint(m, c)) map.set_kind(to_coarse(c), coarse::CellKind::power_station);

@@ -167,4 +167,33 @@ double segment_energy(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
   return (length_m / speed_mps + climb_m * climb_s_per_m) / endurance_s;
 }
 
+double rotary_wing_power_w(const mission::RotaryWingParams& r, double v) {
+  // Zeng, Xu & Zhang 2019 eq. (12), term by term as printed (the verifier's own spelling).
+  const double blade = r.blade_profile_power_w * (1.0 + 3.0 * std::pow(v / r.tip_speed_mps, 2));
+  const double ratio = std::pow(v / r.mean_induced_velocity_mps, 2);  // V²/v0²
+  const double induced =
+      r.induced_power_w * std::sqrt(std::sqrt(1.0 + ratio * ratio / 4.0) - ratio / 2.0);
+  const double parasite = 0.5 * r.fuselage_drag_ratio * r.air_density_kg_m3 * r.rotor_solidity *
+                          r.rotor_disc_area_m2 * std::pow(v, 3);
+  return blade + induced + parasite;
+}
+
+double uav_segment_energy(const mission::UavParams& uav, const Eigen::Vector3d& a,
+                          const Eigen::Vector3d& b) {
+  if (uav.energy_model != mission::EnergyModel::rotary_wing) {
+    return segment_energy(a, b, uav.speed_mps, uav.climb_s_per_m, uav.endurance_s);
+  }
+  const auto& r = uav.rotary_wing;
+  const double seconds = (b - a).norm() / uav.speed_mps;
+  const double lift_j = r.mass_kg * 9.80665 * std::max(0.0, b.z() - a.z());
+  return (rotary_wing_power_w(r, uav.speed_mps) * seconds + lift_j) / (3600.0 * r.battery_wh);
+}
+
+double uav_macro_move_energy(const mission::UavParams& uav, double cell_m) {
+  if (uav.energy_model != mission::EnergyModel::rotary_wing) {
+    return cell_m / (uav.speed_mps * uav.endurance_s);
+  }
+  return uav_segment_energy(uav, Eigen::Vector3d::Zero(), Eigen::Vector3d(cell_m, 0.0, 0.0));
+}
+
 }  // namespace uavplan::plan::detail

@@ -12,6 +12,7 @@
 #include "channel/channel.hpp"
 #include "geometry/grid.hpp"
 #include "geometry/shapes.hpp"
+#include "mission/uav_model.hpp"
 
 namespace uavplan::plan::detail {
 
@@ -64,5 +65,16 @@ bool over_pad(const geometry::GridSpec& g, const geometry::MacroCell& m, double 
 /// (length/speed + max(0, b.z − a.z)·climb_s_per_m) / endurance.
 double segment_energy(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double speed_mps,
                       double climb_s_per_m, double endurance_s);
+
+/// Zeng, Xu & Zhang 2019 eq. (12): rotary-wing propulsion power at level speed v, in W.
+double rotary_wing_power_w(const mission::RotaryWingParams& r, double v);
+
+/// The segment's energy under the UAV's energy model, in full batteries: segment_energy for
+/// linear; (P(speed)·length/speed + m·g·climb) / battery for rotary-wing.
+double uav_segment_energy(const mission::UavParams& uav, const Eigen::Vector3d& a,
+                          const Eigen::Vector3d& b);
+
+/// SPEC --coarse-only accounting of one macro move under the UAV's energy model.
+double uav_macro_move_energy(const mission::UavParams& uav, double cell_m);
 
 }  // namespace uavplan::plan::detail

@@ -111,7 +111,7 @@ void Verifier::check_policy() {
 void Verifier::check_coarse_accounting() {
   const auto& route = p_.route;
   if (route.empty()) return;
-  const double move_cost = g_.cell_m / (m_.uav.speed_mps * m_.uav.endurance_s);
+  const double move_cost = uav_macro_move_energy(m_.uav, g_.cell_m);
   double b = 1.0;  // SPEC: the UAV leaves the start full, e(S) = E_max
   double min_b = 1.0;
   int recharges = 0;

@@ -160,7 +160,7 @@ Verifier::Recomputed Verifier::recompute_battery_and_time() {
       const Vec3& a = w[i].position_m;
       const Vec3& b = w[i + 1].position_m;
       const double len = (b - a).norm();
-      const double e = segment_energy(a, b, uav.speed_mps, uav.climb_s_per_m, uav.endurance_s);
+      const double e = uav_segment_energy(uav, a, b);
       rc.distance_m += len;
       rc.energy += e;
       rc.battery[i + 1] = rc.leave_battery[i] - e;

@@ -248,6 +248,36 @@ TEST(MissionReader, RadioModelThresholdAndSectorAntennas) {
             "m.json: /base_stations/0/antenna/elements: expected an integer in [1, 64], got 0");
 }
 
+TEST(MissionReader, RotaryWingEnergyModelAndItsParameters) {
+  json j = spec_example();
+  j["uav"]["energy_model"] = "rotary-wing";
+  j["uav"]["rotary_wing"] = {{"battery_wh", 50}, {"mass_kg", 3.5}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  EXPECT_EQ(m.uav.energy_model, uavplan::mission::EnergyModel::rotary_wing);
+  EXPECT_EQ(m.uav.rotary_wing.battery_wh, 50.0);
+  EXPECT_EQ(m.uav.rotary_wing.mass_kg, 3.5);
+  EXPECT_EQ(m.uav.rotary_wing.blade_profile_power_w, 79.86);  // Table I default
+  EXPECT_EQ(parse_mission(spec_example().dump(), "m.json").uav.energy_model,
+            uavplan::mission::EnergyModel::linear);
+  j["uav"]["energy_model"] = "quadrotor";
+  try {
+    (void)parse_mission(j.dump(), "m.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "m.json: /uav/energy_model: expected \"linear\" or \"rotary-wing\", got "
+              "\"quadrotor\"");
+  }
+  j["uav"]["energy_model"] = "rotary-wing";
+  j["uav"]["rotary_wing"] = {{"battery_wh", 0}};
+  try {
+    (void)parse_mission(j.dump(), "m.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/uav/rotary_wing/battery_wh");
+  }
+}
+
 TEST(MissionReader, InputErrorCarriesFilePointerAndMessage) {
   try {
     parse_mission(R"({"uav": {"speed_mps": -1}})", "dir/m.json");

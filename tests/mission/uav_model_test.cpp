@@ -87,4 +87,46 @@ TEST(UavModel, BatteryRangeMovesAgreeWithSummedMoveEnergies) {
   }
 }
 
+// Zeng, Xu & Zhang 2019 eq. (12) with their Table I: values computed by hand (Python, the formula
+// as printed) and the two speeds of their Fig. 3 (max endurance ≈ 10.2 m/s, max range ≈ 18.3).
+TEST(RotaryWing, PowerMatchesEquation12AtHandComputedSpeeds) {
+  const mission::RotaryWingParams r;
+  EXPECT_DOUBLE_EQ(mission::propulsion_power_w(r, 0.0), 79.86 + 88.63);  // hover: P0 + Pi
+  EXPECT_NEAR(mission::propulsion_power_w(r, 5.0), 143.61349030756, 1e-9);
+  EXPECT_NEAR(mission::propulsion_power_w(r, 10.0), 126.0336867737212, 1e-9);
+  EXPECT_NEAR(mission::propulsion_power_w(r, 800.0 / 60.0), 131.40445625203893, 1e-9);
+  EXPECT_NEAR(mission::propulsion_power_w(r, 20.0), 178.30026668719796, 1e-9);
+  EXPECT_NEAR(mission::propulsion_power_w(r, 30.0), 356.28865091975166, 1e-9);
+  EXPECT_NEAR(mission::max_range_speed_mps(r), 18.295, 2e-3);
+  // The max-range speed minimises energy per metre: its neighbours cost more.
+  const double v = mission::max_range_speed_mps(r);
+  const auto per_m = [&](double s) { return mission::propulsion_power_w(r, s) / s; };
+  EXPECT_LT(per_m(v), per_m(v - 0.5));
+  EXPECT_LT(per_m(v), per_m(v + 0.5));
+}
+
+TEST(RotaryWing, SegmentEnergyIsPowerTimesTimePlusPotentialEnergy) {
+  UavParams u;
+  u.energy_model = mission::EnergyModel::rotary_wing;
+  const double battery_j = 89.2 * 3600.0;
+  const double p_w = 131.40445625203893;  // P(800/60 m/s)
+  // 800 m level: 60 s at P(V).
+  EXPECT_NEAR(mission::flight_energy(u, 800.0, 0.0), p_w * 60.0 / battery_j, 1e-12);
+  // Climbing 10 m on top: m·g·Δh = 2.04 · 9.80665 · 10 J.
+  EXPECT_NEAR(mission::flight_energy(u, 800.0, 10.0),
+              (p_w * 60.0 + 2.04 * 9.80665 * 10.0) / battery_j, 1e-12);
+  EXPECT_NEAR(mission::segment_energy(u, {0, 0, 40}, {0, 0, 0}), p_w * 3.0 / battery_j,
+              1e-12);  // descending 40 m: its length only
+  EXPECT_NEAR(mission::macro_move_energy(u, 800.0), p_w * 60.0 / battery_j, 1e-12);
+  EXPECT_NEAR(mission::cruise_endurance_s(u), battery_j / p_w, 1e-9);
+  EXPECT_NEAR(mission::battery_range_m(u), 800.0 / 60.0 * battery_j / p_w, 1e-6);
+  // 89.2 Wh at 9.855 J/m: 32.58 km, 40 macro moves of 800 m.
+  EXPECT_EQ(mission::battery_range_moves(u, 800.0), 40);
+  // endurance_s and climb_s_per_m do not enter the rotary-wing model.
+  UavParams v = u;
+  v.endurance_s = 1.0;
+  v.climb_s_per_m = 100.0;
+  EXPECT_EQ(mission::flight_energy(v, 800.0, 10.0), mission::flight_energy(u, 800.0, 10.0));
+}
+
 }  // namespace

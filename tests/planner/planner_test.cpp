@@ -168,3 +168,38 @@ TEST(Planner, ThreeGppMissionPlansAndVerifiesAndAWeakerMapFailsOnCoverageProbabi
   EXPECT_GT(report.count(plan::ViolationKind::coverage), 0U);
   EXPECT_THAT(report_of(weak, r.plan), HasSubstr("coverage probability"));
 }
+
+// Rotary-wing energy end to end: the small mission planned under Zeng et al.'s model passes
+// verify (its own eq. 12), and every waypoint's battery equals the previous one minus
+// (P(V)·length/V + m·g·climb) / battery, computed here from the formula, except across a
+// recharge (back to 1).
+TEST(Planner, RotaryWingPlanBatteryColumnFollowsTheFormula) {
+  std::string j = fixtures::small_mission_json();
+  const std::string from = R"("recharge_s": 5 },)";
+  const auto at = j.find(from);
+  ASSERT_NE(at, std::string::npos);
+  // 8 Wh at P(10 m/s) = 126 W: 229 s, 2.3 km of flight, so the route needs its recharge at [2, 2].
+  j.replace(
+      at, from.size(),
+      R"("recharge_s": 5, "energy_model": "rotary-wing", "rotary_wing": { "battery_wh": 8 } },)");
+  const mission::Mission m = fixtures::parse(j);
+  ASSERT_EQ(m.uav.energy_model, mission::EnergyModel::rotary_wing);
+  const auto r = run(m, mission::CoarseMethod::exact, mission::FineMethod::exact);
+  ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+  EXPECT_TRUE(plan::verify_plan(m, r.plan).ok()) << report_of(m, r.plan);
+  EXPECT_GE(r.plan.summary.recharges, 1);
+
+  const double v = 10.0;
+  const double p_w = 79.86 * (1 + 3 * v * v / (120.0 * 120.0)) +
+                     88.63 * std::sqrt(std::sqrt(1 + std::pow(v, 4) / (4 * std::pow(4.03, 4))) -
+                                       v * v / (2 * 4.03 * 4.03)) +
+                     0.5 * 0.6 * 1.225 * 0.05 * 0.503 * v * v * v;
+  const double battery_j = 8.0 * 3600.0;
+  const auto& w = r.plan.trajectory;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const double before = w[i - 1].event == plan::WaypointEvent::recharge ? 1.0 : w[i - 1].battery;
+    const Eigen::Vector3d d = w[i].position_m - w[i - 1].position_m;
+    const double e = (p_w * d.norm() / v + 2.04 * 9.80665 * std::max(0.0, d.z())) / battery_j;
+    ASSERT_NEAR(w[i].battery, before - e, 1e-9) << "waypoint " << i;
+  }
+}

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace uavplan::util {
@@ -24,14 +26,18 @@ TEST(ParallelFor, RunsEveryItemExactlyOnceForAnyThreadCount) {
 
 TEST(ParallelFor, AWorkerExceptionReachesTheCallerAndStopsNewItems) {
   std::atomic<int> started{0};
-  EXPECT_THROW(parallel_for(100000, 4,
+  constexpr int kItems = 20000;
+  EXPECT_THROW(parallel_for(kItems, 4,
                             [&](std::size_t i) {
                               ++started;
                               if (i == 10) throw std::runtime_error("item 10");
+                              // 100 µs an item: all of them would take 0.5 s on 4 threads, so
+                              // only a throwing thread stalled that long could let them all run.
+                              std::this_thread::sleep_for(std::chrono::microseconds(100));
                             }),
                std::runtime_error);
   // Items already claimed finish; the rest never start.
-  EXPECT_LT(started.load(), 100000);
+  EXPECT_LT(started.load(), kItems);
 }
 
 TEST(ParallelFor, WorkerCountIsBoundedByTheItems) {
