@@ -33,9 +33,12 @@ set(UAVPLAN_LAYERS channel geometry coarse mission fine plan export planner rend
 foreach(layer IN LISTS UAVPLAN_LAYERS)
   add_subdirectory(${layer})
 endforeach()
+# cmake --install: the layers' libraries, headers, the CLI and the CMake package (issue #15).
+include(cmake/Install.cmake)
 
 if(PROJECT_IS_TOP_LEVEL AND BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(tests/install)
 endif()
 if(UAVPLAN_BENCH)
   add_subdirectory(bench)
