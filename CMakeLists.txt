@@ -35,6 +35,8 @@ foreach(layer IN LISTS UAVPLAN_LAYERS)
 endforeach()
 # cmake --install: the layers' libraries, headers, the CLI and the CMake package (issue #15).
 include(cmake/Install.cmake)
+# python/: the `uavplan` Python module, built when pybind11 is found (UAVPLAN_PYTHON).
+include(cmake/Python.cmake)
 
 if(PROJECT_IS_TOP_LEVEL AND BUILD_TESTING)
   add_subdirectory(tests)

@@ -12,6 +12,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libcairo2-dev libpng-dev fonts-dejavu-core
   # geo-referencing (WGS84 <-> local ENU, geodesics) and the station-file CSV parser
   libgeographiclib-dev libcsv-dev
+  # the Python module (python/, optional: built when pybind11 is found) and NumPy for its arrays
+  pybind11-dev python3-dev python3-numpy
   # OMPL: benchmarks only (its CMake config names these Boost libraries without depending on them)
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 )
