@@ -5,7 +5,11 @@
 option(UAVPLAN_PYTHON "Build the Python module in python/ when pybind11 is found" ON)
 set(UAVPLAN_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
     "Python interpreter the module is built for and tested with")
-if(UAVPLAN_PYTHON)
+if(UAVPLAN_PYTHON AND UAVPLAN_SANITIZE)
+  # An instrumented extension cannot load into an uninstrumented interpreter (the sanitizer
+  # runtime must come first); the sanitizer build tests the C++ alone.
+  message(STATUS "uavplan: no Python module in the sanitizer build")
+elseif(UAVPLAN_PYTHON)
   set(Python_EXECUTABLE ${UAVPLAN_PYTHON_EXECUTABLE})
   find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
   if(Python_FOUND)

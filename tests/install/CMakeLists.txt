@@ -7,6 +7,11 @@ set(uavplan_python_site "")
 if(TARGET uavplan_python)
   set(uavplan_python_site ${UAVPLAN_PYTHON_INSTALL_DIR})
 endif()
+# The sanitizer build's libraries need the sanitizer runtime at the consumer's link.
+set(uavplan_consumer_flags "")
+if(UAVPLAN_SANITIZE)
+  set(uavplan_consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME Install.Package
          COMMAND ${CMAKE_COMMAND}
                  -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -16,6 +21,10 @@ add_test(NAME Install.Package
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DCXX_FLAGS=${uavplan_consumer_flags}
+                 -DBINDIR=${CMAKE_INSTALL_BINDIR}
+                 -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+                 -DCMAKEDIR=${UAVPLAN_INSTALL_CMAKEDIR}
                  -DPYTHON=${UAVPLAN_PYTHON_EXECUTABLE}
                  -DPYTHON_SITE=${uavplan_python_site}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

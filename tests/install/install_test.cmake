@@ -18,16 +18,16 @@ endfunction()
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
 # What the package must hold (a layer missing from the export would fail the consumer below).
-foreach(f include/uavplan/uavplan.hpp include/uavplan/planner/planner.hpp
-          include/uavplan/coarse/exact.hpp lib/cmake/uavplan/uavplanConfig.cmake
-          lib/cmake/uavplan/uavplanConfigVersion.cmake lib/cmake/uavplan/uavplanTargets.cmake
-          bin/uavplan)
+foreach(f ${INCLUDEDIR}/uavplan/uavplan.hpp ${INCLUDEDIR}/uavplan/planner/planner.hpp
+          ${INCLUDEDIR}/uavplan/coarse/exact.hpp ${CMAKEDIR}/uavplanConfig.cmake
+          ${CMAKEDIR}/uavplanConfigVersion.cmake ${CMAKEDIR}/uavplanTargets.cmake
+          ${BINDIR}/uavplan)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "Install.Package: ${prefix}/${f} was not installed")
   endif()
 endforeach()
 # detail/ headers only where a public header includes them: none of render's.
-file(GLOB leaked ${prefix}/include/uavplan/render/detail/*)
+file(GLOB leaked ${prefix}/${INCLUDEDIR}/uavplan/render/detail/*)
 if(leaked)
   message(FATAL_ERROR "Install.Package: private headers installed: ${leaked}")
 endif()
@@ -41,6 +41,7 @@ if(NOT BUILD_TYPE)
 endif()
 run("configure the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${consumer_build}
     -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CXX_FLAGS}"
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 run("build the consumer" ${CMAKE_COMMAND} --build ${consumer_build} -j2)
 
@@ -49,7 +50,7 @@ if(NOT run_output MATCHES "feasible plan, [0-9]+ macro moves, verify OK")
   message(FATAL_ERROR "Install.Package: unexpected consumer output")
 endif()
 run("consumer_coarse" ${consumer_build}/consumer_coarse)
-run("installed CLI" ${prefix}/bin/uavplan validate ${MISSION})
+run("installed CLI" ${prefix}/${BINDIR}/uavplan validate ${MISSION})
 
 if(PYTHON_SITE)
   set(ENV{PYTHONPATH} ${prefix}/${PYTHON_SITE})
