@@ -95,8 +95,9 @@ class CoarseEnv {
   double battery_fraction(const EnvObservation& o) const;
   /// The exact solver's action from that state (coarse::solve_exact_from on the same map):
   /// the recharge action when its optimal route recharges here first (energy mode,
-  /// recharge_s > 0), else the move toward its second cell. std::nullopt at the destination and
-  /// where no battery-feasible route exists. Cached per state.
+  /// recharge_s > 0), else the move toward its second cell. std::nullopt at the destination, in
+  /// a no-fly cell (paper mode may enter one) and where no battery-feasible route exists. Cached
+  /// per state.
   std::optional<int> optimal_action(const EnvObservation& o) const;
 
  private:
