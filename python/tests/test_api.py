@@ -85,6 +85,14 @@ class PlanTest(TestCase):
         self.assertEqual(self.plan.events[-1], "land")
         self.assertEqual([w.event for w in self.plan.waypoints], self.plan.events)
 
+    def test_trajectory_without_numpy_is_a_list_of_tuples(self):
+        from unittest import mock
+        with mock.patch.dict("sys.modules", {"numpy": None}):  # `import numpy` now fails
+            t = self.plan.trajectory
+        self.assertIsInstance(t, list)
+        w = self.plan.waypoints
+        self.assertEqual(t, [(x.t_s, *x.position_m, x.battery) for x in w])
+
     def test_coarse_only_has_no_trajectory(self):
         p = uavplan.plan(self.mission, coarse_only=True)
         self.assertEqual(len(p.trajectory), 0)
