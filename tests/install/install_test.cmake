@@ -2,6 +2,7 @@
 # 1. cmake --install BUILD_DIR --prefix WORK_DIR/prefix (a fresh prefix each run);
 # 2. configure and build tests/install/consumer against it (CMAKE_PREFIX_PATH = the prefix only);
 # 3. run its programs on MISSION, the installed CLI, and the installed Python package.
+cmake_minimum_required(VERSION 3.25)  # policies of a -P script (IN_LIST)
 set(prefix ${WORK_DIR}/prefix)
 set(consumer_build ${WORK_DIR}/consumer-build)
 file(REMOVE_RECURSE ${prefix} ${consumer_build})
@@ -26,10 +27,25 @@ foreach(f ${INCLUDEDIR}/uavplan/uavplan.hpp ${INCLUDEDIR}/uavplan/planner/planne
     message(FATAL_ERROR "Install.Package: ${prefix}/${f} was not installed")
   endif()
 endforeach()
-# detail/ headers only where a public header includes them: none of render's.
-file(GLOB leaked ${prefix}/${INCLUDEDIR}/uavplan/render/detail/*)
-if(leaked)
-  message(FATAL_ERROR "Install.Package: private headers installed: ${leaked}")
+# detail/ headers only where an installed header includes them.
+set(root ${prefix}/${INCLUDEDIR}/uavplan)
+file(GLOB_RECURSE installed RELATIVE ${root} ${root}/*.hpp)
+set(included "")
+foreach(h IN LISTS installed)
+  file(STRINGS ${root}/${h} lines REGEX "#[ \t]*include[ \t]*\"[a-z_0-9]+/detail/")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "\"([^\"]+)\"")
+      list(APPEND included ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+endforeach()
+foreach(h IN LISTS installed)
+  if(h MATCHES "/detail/" AND NOT h IN_LIST included)
+    message(FATAL_ERROR "Install.Package: ${h} is installed but no installed header includes it")
+  endif()
+endforeach()
+if(NOT EXISTS ${root}/planner/planner.hpp OR EXISTS ${root}/render/detail/canvas.hpp)
+  message(FATAL_ERROR "Install.Package: the public/private header split is wrong")
 endif()
 
 set(launcher "")
