@@ -25,8 +25,9 @@ if(UAVPLAN_SANITIZE)
 endif()
 
 # The layer order, leaves first: an include may point down this list only, never into another
-# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it). python
-# is a planned layer without a folder yet. UAVPLAN_LAYERS are the ones built.
+# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it).
+# UAVPLAN_LAYERS are the C++ layers built and installed; python/ (the Python module) is added by
+# cmake/Python.cmake when pybind11 is found.
 set(UAVPLAN_LAYER_ORDER
     util channel geometry coarse mission fine plan export planner render app python)
 set(UAVPLAN_LAYERS util channel geometry coarse mission fine plan export planner render app)

@@ -2,22 +2,27 @@
 // bindings over the public API, no second implementation of anything (issue #15, DESIGN.md
 // "python/"). The package's __init__.py adds the Gymnasium-style spaces and re-exports these.
 //
-// Errors: mission::InputError becomes uavplan.InputError (a ValueError) whose str() is the
-// one line the CLI prints and whose .file, .pointer (RFC 6901) and .message are its parts;
-// std::invalid_argument becomes ValueError, other std::exceptions RuntimeError (pybind11).
+// Errors, as app/errors.hpp maps them to exit codes: util::InputError (and an unreadable OctoMap,
+// geometry::OctomapFileError) becomes uavplan.InputError (a ValueError) whose str() is the one
+// line the CLI prints and whose .file, .pointer (RFC 6901) and .message are its parts; an output
+// that cannot be written (std::system_error) OSError; std::invalid_argument ValueError, other
+// std::exceptions RuntimeError (pybind11's own translations).
 #include <pybind11/numpy.h>
 #include <pybind11/operators.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "coarse/macro_map.hpp"
+#include "geometry/world.hpp"
 #include "python/coarse_env.hpp"
 #include "uavplan/uavplan.hpp"
 
@@ -139,6 +144,18 @@ PYBIND11_MODULE(_core, m) {
       err.attr("pointer") = e.pointer();
       err.attr("message") = e.message();
       PyErr_SetObject(python::input_error_type.ptr(), err.ptr());
+    } catch (const geometry::OctomapFileError& e) {
+      // An OctoMap replaced since the mission was read: bad input too (exit 2 in the CLI).
+      const std::string what = e.what();
+      py::object err = python::input_error_type(what);
+      err.attr("file") = what.substr(0, what.size() - std::min(what.size(), e.reason().size() + 2));
+      err.attr("pointer") = "";
+      err.attr("message") = e.reason();
+      PyErr_SetObject(python::input_error_type.ptr(), err.ptr());
+    } catch (const std::system_error& e) {
+      // An output that cannot be written (write_plan, render): OSError with the errno.
+      py::object err = py::handle(PyExc_OSError)(e.code().value(), e.what());
+      PyErr_SetObject(PyExc_OSError, err.ptr());
     }
   });
 

@@ -116,6 +116,11 @@ class PlanTest(TestCase):
                 self.assertEqual(f.read(), uavplan.plan_to_json(self.plan))
         self.assertEqual(uavplan.plan_from_json(uavplan.plan_to_json(self.plan)), self.plan)
 
+    def test_unwritable_plan_file_is_an_os_error(self):
+        with self.assertRaises(OSError) as ctx:
+            uavplan.write_plan(self.plan, "/nonexistent-folder/plan.json")
+        self.assertIn("/nonexistent-folder/plan.json", str(ctx.exception))
+
     def test_plan_file_errors_carry_the_pointer(self):
         text = uavplan.plan_to_json(self.plan).replace('"feasible": true', '"feasible": 3')
         with self.assertRaises(uavplan.InputError) as ctx:
