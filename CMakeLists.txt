@@ -25,17 +25,23 @@ if(UAVPLAN_SANITIZE)
 endif()
 
 # The layer order, leaves first: an include may point down this list only, never into another
-# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it). python
-# is a planned layer without a folder yet. UAVPLAN_LAYERS are the ones built.
+# layer's detail/ (DESIGN.md; the Style.Layering test checks every include against it).
+# UAVPLAN_LAYERS are the C++ layers built and installed; python/ (the Python module) is added by
+# cmake/Python.cmake when pybind11 is found.
 set(UAVPLAN_LAYER_ORDER
     util channel geometry coarse mission fine plan export planner render app python)
 set(UAVPLAN_LAYERS util channel geometry coarse mission fine plan export planner render app)
 foreach(layer IN LISTS UAVPLAN_LAYERS)
   add_subdirectory(${layer})
 endforeach()
+# cmake --install: the layers' libraries, headers, the CLI and the CMake package (issue #15).
+include(cmake/Install.cmake)
+# python/: the `uavplan` Python module, built when pybind11 is found (UAVPLAN_PYTHON).
+include(cmake/Python.cmake)
 
 if(PROJECT_IS_TOP_LEVEL AND BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(tests/install)
 endif()
 if(UAVPLAN_BENCH)
   add_subdirectory(bench)
