@@ -1,9 +1,10 @@
-// coarse/sweep — Fig. 4 trials over threads, random missions, Wilson intervals, CSV.
+// coarse/sweep — Fig. 4 trials over threads, aggregation, random missions, Wilson intervals, CSV.
 #include "coarse/sweep.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <numeric>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -95,66 +96,112 @@ MacroMap random_mission(const RandomMissionParams& p, std::uint64_t seed) {
   return map;
 }
 
-namespace {
-struct TrialOutcome {
-  bool exact_feasible{false};
-  bool energy_feasible{false};
-  bool energy_optimal{false};
-  bool paper_feasible{false};
-  double paper_gap{0.0};
-  double reachable{0.0};
-  bool all_reachable{false};
-};
-}  // namespace
+std::int64_t sweep_job_count(const SweepParams& params) {
+  return static_cast<std::int64_t>(params.ps_max - params.ps_min + 1) * params.trials;
+}
 
-std::vector<SweepRow> run_sweep(const MacroMap& base, const SweepParams& params,
-                                const SweepProgress& progress) {
+void check_sweep(const MacroMap& base, const SweepParams& params) {
   if (params.ps_min < 0 || params.ps_max < params.ps_min || params.trials < 1) {
     throw std::invalid_argument("coarse::run_sweep: need 0 ≤ ps_min ≤ ps_max and trials ≥ 1");
   }
-  const int span = params.ps_max - params.ps_min + 1;
-  const std::int64_t total = static_cast<std::int64_t>(span) * params.trials;
   // Fail early (on the calling thread) when the grid cannot hold ps_max stations.
   (void)with_random_power_stations(base, params.ps_max, 0);
-  std::vector<TrialOutcome> out(static_cast<std::size_t>(total));
+}
+
+TrialOutcome run_trial(const MacroMap& base, const SweepParams& params, std::int64_t job) {
+  TrialOutcome o;
+  o.extra_ps = params.ps_min + static_cast<int>(job / params.trials);
+  o.trial = static_cast<int>(job % params.trials);
+  const std::uint64_t seed = trial_seed(params.seed, o.extra_ps, o.trial);
+  const MacroMap map = with_random_power_stations(base, o.extra_ps, seed);
+  const Route exact = solve_exact(map);
+  o.exact_feasible = exact.feasible;
+  const auto reach = reachable_from_full(map);
+  o.reachable = reachable_fraction(map, reach);
+  o.all_reachable = o.reachable >= 1.0;
+  if (params.run_energy) {
+    EnergyParams ep = params.energy;
+    ep.learning.seed = util::splitmix64(seed ^ 0xe4e5ULL);
+    const EnergyResult er = plan_energy(map, ep);
+    o.energy_feasible = er.route.feasible;
+    o.energy_optimal =
+        exact.feasible && er.route.feasible &&
+        std::abs(er.route.time_s - exact.time_s) <= 1e-6 * std::max(1.0, exact.time_s);
+  }
+  if (params.run_paper) {
+    PaperParams pp = params.paper;
+    pp.learning.seed = util::splitmix64(seed ^ 0x9a9eULL);
+    const PaperResult pr = plan_paper(map, pp);
+    o.paper_feasible = pr.route.feasible;
+    if (pr.route.feasible && exact.feasible) o.paper_gap = pr.route.time_s / exact.time_s - 1.0;
+  }
+  return o;
+}
+
+std::vector<TrialOutcome> run_trials(const MacroMap& base, const SweepParams& params,
+                                     std::span<const std::int64_t> jobs,
+                                     const SweepProgress& progress) {
+  check_sweep(base, params);
+  const std::int64_t count = sweep_job_count(params);
+  for (const std::int64_t job : jobs) {
+    if (job < 0 || job >= count) {
+      throw std::invalid_argument("coarse::run_trials: trial " + std::to_string(job) +
+                                  " outside [0, " + std::to_string(count) + ")");
+    }
+  }
+  const auto total = static_cast<std::int64_t>(jobs.size());
+  std::vector<TrialOutcome> out(jobs.size());
   std::int64_t done = 0;
   std::mutex progress_mutex;
-  util::parallel_for(static_cast<std::size_t>(total), params.threads, [&](std::size_t job_index) {
-    const auto job = static_cast<std::int64_t>(job_index);
-    const int n = params.ps_min + static_cast<int>(job / params.trials);
-    const int trial = static_cast<int>(job % params.trials);
-    const std::uint64_t seed = trial_seed(params.seed, n, trial);
-    const MacroMap map = with_random_power_stations(base, n, seed);
-    TrialOutcome& o = out[job_index];
-    const Route exact = solve_exact(map);
-    o.exact_feasible = exact.feasible;
-    const auto reach = reachable_from_full(map);
-    o.reachable = reachable_fraction(map, reach);
-    o.all_reachable = o.reachable >= 1.0;
-    if (params.run_energy) {
-      EnergyParams ep = params.energy;
-      ep.learning.seed = util::splitmix64(seed ^ 0xe4e5ULL);
-      const EnergyResult er = plan_energy(map, ep);
-      o.energy_feasible = er.route.feasible;
-      o.energy_optimal =
-          exact.feasible && er.route.feasible &&
-          std::abs(er.route.time_s - exact.time_s) <= 1e-6 * std::max(1.0, exact.time_s);
-    }
-    if (params.run_paper) {
-      PaperParams pp = params.paper;
-      pp.learning.seed = util::splitmix64(seed ^ 0x9a9eULL);
-      const PaperResult pr = plan_paper(map, pp);
-      o.paper_feasible = pr.route.feasible;
-      if (pr.route.feasible && exact.feasible) o.paper_gap = pr.route.time_s / exact.time_s - 1.0;
-    }
+  util::parallel_for(jobs.size(), params.threads, [&](std::size_t i) {
+    out[i] = run_trial(base, params, jobs[i]);
     if (progress) {
       const std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
       progress(done, total);
     }
   });
+  return out;
+}
 
-  // Aggregate in (n, trial) order: independent of the thread count.
+std::vector<SweepRow> aggregate_sweep(const SweepParams& params,
+                                      std::vector<TrialOutcome> outcomes) {
+  if (params.ps_min < 0 || params.ps_max < params.ps_min || params.trials < 1) {
+    throw std::invalid_argument("coarse::aggregate_sweep: need 0 ≤ ps_min ≤ ps_max and trials ≥ 1");
+  }
+  const int span = params.ps_max - params.ps_min + 1;
+  const auto key = [&](const TrialOutcome& o) {
+    return static_cast<std::int64_t>(o.extra_ps - params.ps_min) * params.trials + o.trial;
+  };
+  for (const TrialOutcome& o : outcomes) {
+    if (o.extra_ps < params.ps_min || o.extra_ps > params.ps_max || o.trial < 0 ||
+        o.trial >= params.trials) {
+      throw std::invalid_argument("coarse::aggregate_sweep: trial (" + std::to_string(o.extra_ps) +
+                                  ", " + std::to_string(o.trial) + ") is not part of the sweep");
+    }
+  }
+  std::sort(outcomes.begin(), outcomes.end(),
+            [&](const TrialOutcome& a, const TrialOutcome& b) { return key(a) < key(b); });
+  // Sorted, outcome i must be job i: a smaller key repeats a job, a larger one skips job i.
+  const auto name = [&](std::int64_t job) {
+    return "trial (" + std::to_string(params.ps_min + job / params.trials) + ", " +
+           std::to_string(job % params.trials) + ")";
+  };
+  const std::int64_t count = sweep_job_count(params);
+  for (std::int64_t i = 0; i < count; ++i) {
+    if (i >= static_cast<std::int64_t>(outcomes.size())) {
+      throw std::invalid_argument("coarse::aggregate_sweep: " + name(i) + " missing");
+    }
+    const std::int64_t k = key(outcomes[static_cast<std::size_t>(i)]);
+    if (k < i) throw std::invalid_argument("coarse::aggregate_sweep: " + name(k) + " twice");
+    if (k > i) throw std::invalid_argument("coarse::aggregate_sweep: " + name(i) + " missing");
+  }
+  if (static_cast<std::int64_t>(outcomes.size()) > count) {
+    throw std::invalid_argument("coarse::aggregate_sweep: " +
+                                name(key(outcomes[static_cast<std::size_t>(count)])) + " twice");
+  }
+
+  // Sums in (n, trial) order: the same doubles whatever split the trials ran in.
   std::vector<SweepRow> rows;
   for (int k = 0; k < span; ++k) {
     SweepRow row;
@@ -163,7 +210,7 @@ std::vector<SweepRow> run_sweep(const MacroMap& base, const SweepParams& params,
     int ex = 0, en = 0, enopt = 0, pa = 0, all = 0, pa_gap_n = 0;
     double sum = 0.0, sum2 = 0.0, gap = 0.0;
     for (int t = 0; t < params.trials; ++t) {
-      const TrialOutcome& o = out[static_cast<std::size_t>(k) * params.trials + t];
+      const TrialOutcome& o = outcomes[static_cast<std::size_t>(k) * params.trials + t];
       ex += o.exact_feasible;
       en += o.energy_feasible;
       enopt += o.energy_optimal;
@@ -191,6 +238,14 @@ std::vector<SweepRow> run_sweep(const MacroMap& base, const SweepParams& params,
     rows.push_back(row);
   }
   return rows;
+}
+
+std::vector<SweepRow> run_sweep(const MacroMap& base, const SweepParams& params,
+                                const SweepProgress& progress) {
+  check_sweep(base, params);
+  std::vector<std::int64_t> jobs(static_cast<std::size_t>(sweep_job_count(params)));
+  std::iota(jobs.begin(), jobs.end(), std::int64_t{0});
+  return aggregate_sweep(params, run_trials(base, params, jobs, progress));
 }
 
 void write_sweep_csv(std::ostream& out, const std::vector<SweepRow>& rows) {

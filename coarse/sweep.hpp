@@ -7,13 +7,16 @@
 // External documentation: paper §V, Fig. 4 (20 × 20, start (1, 1), destination (14, 14), 0.1
 // battery a move: success > 0 from 10 extra PSs, ≈ 1 from 30). Trials run on std::threads; every
 // trial's randomness comes from trial_seed(seed, n, trial), so the result does not depend on the
-// thread count.
+// thread count. A sweep is split into per-trial outcomes (run_trials over any set of trial
+// indices) and one aggregation over all of them in (n, trial) order (aggregate_sweep), so a single
+// run, shards merged later and MPI ranks produce the same rows, bit for bit.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "coarse/macro_map.hpp"
@@ -81,11 +84,49 @@ struct SweepRow {
   double paper_mean_gap{0.0};  ///< mean (paper time / exact time − 1) over paper-feasible trials
 };
 
+/// What one trial contributes to its row: everything aggregate_sweep needs, nothing else.
+struct TrialOutcome {
+  int extra_ps{0};  ///< n
+  int trial{0};     ///< 0 ≤ trial < SweepParams::trials
+  bool exact_feasible{false};
+  bool energy_feasible{false};  ///< false when the energy learner was not run
+  bool energy_optimal{false};   ///< energy route time = exact time (both feasible)
+  bool paper_feasible{false};   ///< false when the paper learner was not run
+  double paper_gap{0.0};        ///< paper time / exact time − 1 when both feasible, else 0
+  double reachable{0.0};        ///< reachable_fraction of the trial's map
+  bool all_reachable{false};    ///< reachable ≥ 1
+  friend bool operator==(const TrialOutcome&, const TrialOutcome&) = default;
+};
+
 /// progress(done, total) is called (serialised, from worker threads) after each trial.
 using SweepProgress = std::function<void(std::int64_t done, std::int64_t total)>;
 
-/// Runs the sweep on `base` (grid, start, destination, no-fly cells, costs, battery settings).
-/// Throws std::invalid_argument for ps_min < 0, ps_max < ps_min, trials < 1, or too few cells.
+/// Trials are numbered n-major: job = (n − ps_min) · trials + trial, 0 ≤ job < sweep_job_count.
+std::int64_t sweep_job_count(const SweepParams& params);
+
+/// Throws std::invalid_argument for ps_min < 0, ps_max < ps_min, trials < 1, or a grid with too
+/// few regular cells for ps_max stations.
+void check_sweep(const MacroMap& base, const SweepParams& params);
+
+/// One trial (job numbered as above); depends only on (base, params without threads, job).
+TrialOutcome run_trial(const MacroMap& base, const SweepParams& params, std::int64_t job);
+
+/// run_trial for every job in `jobs` on params.threads threads; outcome i belongs to jobs[i].
+/// progress counts up to jobs.size(). Throws as check_sweep, and std::invalid_argument for a job
+/// outside [0, sweep_job_count).
+std::vector<TrialOutcome> run_trials(const MacroMap& base, const SweepParams& params,
+                                     std::span<const std::int64_t> jobs,
+                                     const SweepProgress& progress = {});
+
+/// The rows from every trial's outcome, in any order (sorted here, so sums run in (n, trial)
+/// order whatever the order the trials finished in). Only ps_min, ps_max, trials, run_energy and
+/// run_paper of `params` are used. Throws std::invalid_argument unless `outcomes` holds each
+/// (n, trial) of the sweep exactly once.
+std::vector<SweepRow> aggregate_sweep(const SweepParams& params,
+                                      std::vector<TrialOutcome> outcomes);
+
+/// Runs the whole sweep on `base` (grid, start, destination, no-fly cells, costs, battery
+/// settings): run_trials over every job, then aggregate_sweep. Throws as check_sweep.
 std::vector<SweepRow> run_sweep(const MacroMap& base, const SweepParams& params,
                                 const SweepProgress& progress = {});
 

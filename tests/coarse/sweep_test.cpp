@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 #include "coarse/exact.hpp"
@@ -80,6 +83,59 @@ TEST(Sweep, IndependentOfThreadCount) {
     EXPECT_LE(r.paper_success.successes, r.exact_feasible.successes);
     EXPECT_LE(r.all_reachable.successes, r.exact_feasible.successes);
   }
+}
+
+TEST(Sweep, ShardsAggregateLikeOneRun) {
+  MacroMap base(10, 10);
+  base.set_endpoints({1, 1}, {8, 8});
+  SweepParams p;
+  p.ps_min = 1;
+  p.ps_max = 5;
+  p.trials = 7;
+  p.seed = 11;
+  p.run_paper = true;
+  p.paper.learning.episodes = 200;
+  p.threads = 2;
+  std::ostringstream whole;
+  write_sweep_csv(whole, run_sweep(base, p));
+
+  // Three interleaved shards, each on its own, gathered in a scrambled order.
+  ASSERT_EQ(sweep_job_count(p), 35);
+  std::vector<TrialOutcome> all;
+  for (std::int64_t shard = 0; shard < 3; ++shard) {
+    std::vector<std::int64_t> jobs;
+    for (std::int64_t j = shard; j < sweep_job_count(p); j += 3) jobs.push_back(j);
+    std::int64_t last_total = 0;
+    const auto part =
+        run_trials(base, p, jobs, [&](std::int64_t, std::int64_t total) { last_total = total; });
+    EXPECT_EQ(last_total, static_cast<std::int64_t>(jobs.size()));
+    ASSERT_EQ(part.size(), jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      EXPECT_EQ(part[i], run_trial(base, p, jobs[i]));
+      EXPECT_EQ(part[i].extra_ps, p.ps_min + static_cast<int>(jobs[i] / p.trials));
+      EXPECT_EQ(part[i].trial, static_cast<int>(jobs[i] % p.trials));
+    }
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  std::shuffle(all.begin(), all.end(), std::mt19937_64(3));
+  std::ostringstream merged;
+  write_sweep_csv(merged, aggregate_sweep(p, all));
+  EXPECT_EQ(merged.str(), whole.str());
+
+  // Every (n, trial) exactly once.
+  std::vector<TrialOutcome> missing(all.begin() + 1, all.end());
+  EXPECT_THROW((void)aggregate_sweep(p, missing), std::invalid_argument);
+  std::vector<TrialOutcome> twice = all;
+  twice.push_back(all[4]);
+  EXPECT_THROW((void)aggregate_sweep(p, twice), std::invalid_argument);
+  std::vector<TrialOutcome> swapped = all;
+  swapped[0] = all[1];  // one twice, one missing, same count
+  EXPECT_THROW((void)aggregate_sweep(p, swapped), std::invalid_argument);
+  std::vector<TrialOutcome> outside = all;
+  outside[0].trial = p.trials;
+  EXPECT_THROW((void)aggregate_sweep(p, outside), std::invalid_argument);
+  const std::vector<std::int64_t> bad_job{sweep_job_count(p)};
+  EXPECT_THROW((void)run_trials(base, p, bad_job), std::invalid_argument);
 }
 
 }  // namespace
