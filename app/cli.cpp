@@ -108,6 +108,22 @@ CLI::App* add_sweep(CLI::App& app, SweepCliOptions& o) {
                   "worker threads (0 = all cores; results do not depend on it)");
   sub->add_option("--seed", o.seed, "random seed (default: the mission's seed)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress bar on stderr");
+  sub->add_option("--shard", o.shard,
+                  "run part I of N (I/N, trials interleaved) and write DIR/sweep.part-I-of-N.csv "
+                  "for 'uavplan merge'");
+  sub->add_flag("--mpi", o.mpi,
+                "split the trials over the ranks of mpirun (rank 0 writes the outputs)");
+  return sub;
+}
+
+CLI::App* add_merge(CLI::App& app, MergeCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "merge", "Merge the part files of 'sweep --shard I/N' into sweep.csv and sweep.png");
+  sub->add_option("DIR", o.inputs, "folders holding sweep.part-I-of-N.csv files (or the files)")
+      ->required();
+  sub->add_option("-o,--output", o.output_dir, "output folder for sweep.csv and sweep.png")
+      ->required();
+  sub->add_flag("-q,--quiet", o.quiet, "no message on stderr");
   return sub;
 }
 
@@ -130,6 +146,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CLI::App* render_cmd = add_render(app, render);
   SweepCliOptions sweep;
   CLI::App* sweep_cmd = add_sweep(app, sweep);
+  MergeCliOptions merge;
+  CLI::App* merge_cmd = add_merge(app, merge);
 
   // CLI11 reports an unknown first word as "A subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -164,6 +182,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (replan_cmd->parsed()) return cmd_replan(replan, out, err);
     if (render_cmd->parsed()) return cmd_render(render, out, err);
     if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
+    if (merge_cmd->parsed()) return cmd_merge(merge, out, err);
   } catch (...) {
     return report_current_exception(err);
   }

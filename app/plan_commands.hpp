@@ -1,4 +1,5 @@
-// app/plan_commands — the subcommands that plan, check and draw: plan, verify, render, sweep.
+// app/plan_commands — the subcommands that plan, check and draw: plan, verify, render, sweep,
+// merge.
 // Like commands.hpp, free of CLI11: cli.cpp fills these option structs.
 #pragma once
 
@@ -7,6 +8,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "mission/mission.hpp"
 
@@ -68,7 +70,8 @@ struct RenderCliOptions {
 };
 int cmd_render(const RenderCliOptions& o, std::ostream& out, std::ostream& err);
 
-/// `uavplan sweep MISSION --ps MIN:MAX --trials N [-o DIR] [--paper] [--threads N]`.
+/// `uavplan sweep MISSION --ps MIN:MAX --trials N [-o DIR] [--paper] [--threads N]
+/// [--shard I/N | --mpi]`.
 struct SweepCliOptions {
   std::filesystem::path mission;
   std::string ps_range{"0:60"};
@@ -78,7 +81,19 @@ struct SweepCliOptions {
   unsigned threads{0};
   std::optional<std::uint64_t> seed;
   bool quiet{false};
+  std::string shard;  ///< "I/N": run part I of N and write DIR/sweep.part-I-of-N.csv; "" = all
+  bool mpi{false};    ///< split the trials over the MPI ranks (rank 0 writes the outputs)
 };
 int cmd_sweep(const SweepCliOptions& o, std::ostream& out, std::ostream& err);
+/// The --mpi path (app/mpi_sweep.cpp; without UAVPLAN_MPI app/no_mpi_sweep.cpp: exit 2).
+int cmd_sweep_mpi(const SweepCliOptions& o, std::ostream& out, std::ostream& err);
+
+/// `uavplan merge DIR... -o OUT`: the part files of `sweep --shard` → OUT/sweep.csv, sweep.png.
+struct MergeCliOptions {
+  std::vector<std::filesystem::path> inputs;  ///< folders of part files, or part files
+  std::filesystem::path output_dir;
+  bool quiet{false};
+};
+int cmd_merge(const MergeCliOptions& o, std::ostream& out, std::ostream& err);
 
 }  // namespace uavplan::app

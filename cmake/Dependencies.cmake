@@ -40,3 +40,19 @@ if(UAVPLAN_BENCH)
     add_library(uavplan::ompl ALIAS uavplan_ompl)
   endif()
 endif()
+
+# OpenMPI for `uavplan sweep --mpi` (app/mpi_sweep.cpp): UAVPLAN_MPI is on by default when
+# FindMPI finds Open MPI (libopenmpi-dev); without it `--mpi` is a usage error and shards
+# (--shard I/N, `uavplan merge`) remain. Only MPI's C API is used: skip the C++ bindings.
+set(MPI_CXX_SKIP_MPICXX ON)
+set(MPI_DETERMINE_LIBRARY_VERSION ON)  # MPI_CXX_LIBRARY_VERSION_STRING names the vendor
+find_package(MPI COMPONENTS CXX QUIET)
+set(uavplan_mpi_default OFF)
+if(MPI_CXX_FOUND AND MPI_CXX_LIBRARY_VERSION_STRING MATCHES "Open MPI")
+  set(uavplan_mpi_default ON)
+endif()
+option(UAVPLAN_MPI "Build `uavplan sweep --mpi` (needs OpenMPI)" ${uavplan_mpi_default})
+if(UAVPLAN_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "UAVPLAN_MPI=ON but no MPI found; install libopenmpi-dev "
+                      "(scripts/install-deps.sh) or configure with -DUAVPLAN_MPI=OFF")
+endif()

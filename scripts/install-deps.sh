@@ -14,6 +14,8 @@ packages=(
   libgeographiclib-dev libcsv-dev
   # OMPL: benchmarks only (its CMake config names these Boost libraries without depending on them)
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  # MPI for `uavplan sweep --mpi` (UAVPLAN_MPI; mpirun for its test)
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()
