@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <sstream>
 #include <type_traits>
 
@@ -140,11 +141,12 @@ int cmd_sweep_mpi(const SweepCliOptions& o, std::ostream& out, std::ostream& err
   if (rank == 0) {
     try {
       if (!o.quiet) {
+        // The spread of the ranks' busy times: what static interleaving leaves on the table.
         const auto [lo, hi] = std::minmax_element(busy.begin(), busy.end());
-        err << "uavplan: " << size << " ranks, trials a rank "
-            << *std::min_element(counts.begin(), counts.end()) << "-"
-            << *std::max_element(counts.begin(), counts.end()) << ", busy " << *lo << "-" << *hi
-            << " s\n";
+        const auto [few, many] = std::minmax_element(counts.begin(), counts.end());
+        err << "uavplan: " << size << " ranks, " << *few << "-" << *many << " trials a rank, busy "
+            << std::fixed << std::setprecision(2) << *lo << "-" << *hi << " s\n"
+            << std::defaultfloat;
       }
       write_sweep_output(*setup, std::move(all), out, err, o.quiet);
     } catch (...) {

@@ -3,3 +3,13 @@ uavplan_add_test(test_app_validate
   LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)
 uavplan_add_test(test_app_plan SOURCES plan_cli_test.cpp
   LIBS uavplan::app_cli uavplan::mission uavplan::plan nlohmann_json::nlohmann_json)
+uavplan_add_test(test_app_sweep SOURCES sweep_cli_test.cpp LIBS uavplan::app_cli)
+
+# `mpirun -np 2 uavplan sweep --mpi` writes the single process's sweep.csv, byte for byte, and
+# bad input ends every rank with exit 2 and one message (a few seconds).
+if(UAVPLAN_MPI)
+  add_test(NAME SweepCli.MpiMatchesSingleProcess
+           COMMAND ${CMAKE_COMMAND} -DUAVPLAN=$<TARGET_FILE:uavplan> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.cmake)
+endif()
