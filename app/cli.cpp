@@ -6,8 +6,10 @@
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -18,6 +20,19 @@
 
 namespace uavplan::app {
 namespace {
+
+/// True in the processes of `mpirun … --mpi` other than rank 0, judged from the launcher's
+/// environment because a command line that does not parse never reaches MPI_Init: only rank 0
+/// reports a usage error, so K ranks print one line, not K.
+bool quiet_mpi_rank(int argc, const char* const* argv) {
+  bool mpi = false;
+  for (int i = 1; i < argc; ++i) mpi = mpi || std::string_view(argv[i]) == "--mpi";
+  if (!mpi) return false;
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    if (const char* rank = std::getenv(name)) return std::string_view(rank) != "0";
+  }
+  return false;
+}
 
 CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
   CLI::App* sub = app.add_subcommand(
@@ -171,6 +186,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
     // One clear line; usage errors are "bad input" (exit 2), not CLI11's own codes.
+    if (quiet_mpi_rank(argc, argv)) return kExitBadInput;
     err << "uavplan: usage error: " << e.what() << " (run 'uavplan --help')\n";
     return kExitBadInput;
   }

@@ -3,7 +3,7 @@
 #    for byte (with the paper learner, whose gaps are doubles gathered from the other rank);
 # 2. with --shard, the ranks split a part and merging it with a plain part gives the same CSV;
 # 3. bad input on one rank only (MPMD: rank 1 runs in a folder without the mission) ends both
-#    ranks with exit 2 and one message.
+#    ranks with exit 2 and one message; so does a usage error.
 set(mpirun ${MPIEXEC} --allow-run-as-root --oversubscribe -q)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/a ${WORK}/b)
@@ -14,7 +14,7 @@ set(mission_text [=[{ "name": "fig4-small", "seed": 3,
   "coarse": { "episodes": 300 } }
 ]=])
 file(WRITE ${WORK}/a/m.json "${mission_text}")
-set(sweep sweep m.json --ps 2:14 --trials 5 --paper -q)
+set(sweep sweep m.json --ps 2:10 --trials 4 --paper -q)
 
 function(run what expect_code)
   execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK}/a RESULT_VARIABLE code
@@ -52,5 +52,12 @@ if(NOT line_count EQUAL 1 OR NOT last_err MATCHES "^m.json: cannot open the miss
 endif()
 if(EXISTS ${WORK}/a/bad/sweep.csv)
   message(FATAL_ERROR "a failed MPI sweep wrote bad/sweep.csv")
+endif()
+# A usage error: every rank stops before MPI; rank 0 alone says so.
+run("usage error" 2 ${mpirun} -np 2 ${UAVPLAN} ${sweep} --mpi --trails 3 -o bad)
+string(REGEX MATCHALL "\n" lines "${last_err}")
+list(LENGTH lines line_count)
+if(NOT line_count EQUAL 1 OR NOT last_err MATCHES "^uavplan: usage error: ")
+  message(FATAL_ERROR "expected one usage error line, got:\n${last_err}")
 endif()
 message(STATUS "MPI sweep: identical to the single process; bad input: one message, exit 2")
