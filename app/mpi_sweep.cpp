@@ -15,7 +15,9 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <ctime>
 #include <iomanip>
 #include <sstream>
 #include <type_traits>
@@ -110,6 +112,7 @@ int cmd_sweep_mpi(const SweepCliOptions& o, std::ostream& out, std::ostream& err
   }
   std::vector<coarse::TrialOutcome> mine;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   try {
     const std::string label = "(rank 0 of " + std::to_string(size) + ")";
     mine = coarse::run_trials(setup->base, setup->params, jobs,
@@ -117,16 +120,19 @@ int cmd_sweep_mpi(const SweepCliOptions& o, std::ostream& out, std::ostream& err
   } catch (...) {
     code = report_current_exception(message);
   }
-  const double busy_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Wall and CPU seconds of this rank's trials: equal CPU with unequal wall means the node, not
+  // the split of the work, made a rank late.
+  const std::array<double, 2> busy_s = {
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC};
   if (const int c = mpi.agree(code, message.str(), err); c != kExitOk) return c;
 
   // 3. Gather on rank 0, which writes what a single process writes.
   const int count = static_cast<int>(mine.size());
   std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
-  std::vector<double> busy(static_cast<std::size_t>(size));
+  std::vector<double> busy(2 * static_cast<std::size_t>(size));
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  MPI_Gather(&busy_s, 1, MPI_DOUBLE, busy.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Gather(busy_s.data(), 2, MPI_DOUBLE, busy.data(), 2, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   std::vector<coarse::TrialOutcome> all;
   if (rank == 0) {
     int total = 0;
@@ -142,10 +148,18 @@ int cmd_sweep_mpi(const SweepCliOptions& o, std::ostream& out, std::ostream& err
     try {
       if (!o.quiet) {
         // The spread of the ranks' busy times: what static interleaving leaves on the table.
-        const auto [lo, hi] = std::minmax_element(busy.begin(), busy.end());
+        std::vector<double> wall, cpu;
+        for (int r = 0; r < size; ++r) {
+          wall.push_back(busy[2 * static_cast<std::size_t>(r)]);
+          cpu.push_back(busy[2 * static_cast<std::size_t>(r) + 1]);
+        }
         const auto [few, many] = std::minmax_element(counts.begin(), counts.end());
-        err << "uavplan: " << size << " ranks, " << *few << "-" << *many << " trials a rank, busy "
-            << std::fixed << std::setprecision(2) << *lo << "-" << *hi << " s\n"
+        err << "uavplan: " << size << " ranks, " << *few << "-" << *many << " trials a rank, "
+            << std::fixed << std::setprecision(2) << "busy "
+            << *std::min_element(wall.begin(), wall.end()) << "-"
+            << *std::max_element(wall.begin(), wall.end()) << " s wall, "
+            << *std::min_element(cpu.begin(), cpu.end()) << "-"
+            << *std::max_element(cpu.begin(), cpu.end()) << " s CPU\n"
             << std::defaultfloat;
       }
       write_sweep_output(*setup, std::move(all), out, err, o.quiet);
