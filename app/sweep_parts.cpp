@@ -20,6 +20,8 @@ namespace {
 using util::InputError;
 
 constexpr int kMaxShards = 1000000;
+constexpr int kMaxTrials = 1000000;     // as `sweep --trials`
+constexpr int kMaxExtraPs = 100000000;  // more than any grid the mission reader accepts
 constexpr const char* kColumns =
     "extra_ps,trial,exact_feasible,energy_feasible,energy_optimal,paper_feasible,paper_gap,"
     "reachable_fraction,all_reachable";
@@ -113,7 +115,10 @@ SweepIdentity parse_identity(const std::string& file, std::string_view line, Sha
       !parse_int(value[2].substr(colon + 1), id.ps_max) || id.ps_min < 0 || id.ps_max < id.ps_min) {
     return fail("bad ps=");
   }
-  if (!parse_int(value[3], id.trials) || id.trials < 1) return fail("bad trials=");
+  if (id.ps_max > kMaxExtraPs) return fail("ps= above " + std::to_string(kMaxExtraPs));
+  if (!parse_int(value[3], id.trials) || id.trials < 1 || id.trials > kMaxTrials) {
+    return fail("trials= outside [1, " + std::to_string(kMaxTrials) + "]");
+  }
   if (!parse_int(value[4], id.seed)) return fail("bad seed=");
   if (!parse_flag(value[5], id.paper)) return fail("bad paper=");
   if (!parse_flag(value[6], id.energy)) return fail("bad energy=");
@@ -219,7 +224,8 @@ PartFile parse_part_csv(const std::string& file, const std::string& text) {
   }
   const coarse::SweepParams params = aggregate_params(part.id);
   const std::int64_t job_count = coarse::sweep_job_count(params);
-  std::vector<bool> seen(static_cast<std::size_t>(job_count), false);
+  // (job, line) of every row; checked once sorted, so memory follows the file, not the sweep.
+  std::vector<std::pair<std::int64_t, std::size_t>> rows;
   for (std::size_t i = 2; i < lines.size(); ++i) {
     const std::string where = at_line(file, i + 1);
     const std::vector<std::string_view> f = split(lines[i], ',');
@@ -250,20 +256,31 @@ PartFile parse_part_csv(const std::string& file, const std::string& text) {
                            std::to_string(job % part.shard.count + 1) + ", not to part " +
                            std::to_string(part.shard.index));
     }
-    if (seen[static_cast<std::size_t>(job)]) {
-      throw InputError(where, "", trial_name(o.extra_ps, o.trial) + " twice");
-    }
-    seen[static_cast<std::size_t>(job)] = true;
+    rows.emplace_back(job, i + 1);
     part.outcomes.push_back(o);
   }
-  for (const std::int64_t job : shard_jobs(job_count, part.shard)) {
-    if (!seen[static_cast<std::size_t>(job)]) {
+  const auto name = [&](std::int64_t job) {
+    return trial_name(params.ps_min + static_cast<int>(job / params.trials),
+                      static_cast<int>(job % params.trials));
+  };
+  std::sort(rows.begin(), rows.end());
+  const std::int64_t first_job = part.shard.index - 1, step = part.shard.count;
+  const std::int64_t expected =
+      job_count > first_job ? (job_count - first_job + step - 1) / step : 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (k > 0 && rows[k].first == rows[k - 1].first) {
+      throw InputError(at_line(file, rows[k].second), "", name(rows[k].first) + " twice");
+    }
+  }
+  // No repeats, each in this part: the k-th smallest must be the part's k-th job.
+  for (std::int64_t k = 0; k < expected; ++k) {
+    const std::int64_t job = first_job + k * step;
+    if (k >= static_cast<std::int64_t>(rows.size()) ||
+        rows[static_cast<std::size_t>(k)].first != job) {
       throw InputError(file, "",
-                       trial_name(params.ps_min + static_cast<int>(job / params.trials),
-                                  static_cast<int>(job % params.trials)) +
-                           " missing (" + std::to_string(part.outcomes.size()) + " of " +
-                           std::to_string(shard_jobs(job_count, part.shard).size()) +
-                           " trials of part " + std::to_string(part.shard.index) + " present)");
+                       name(job) + " missing (" + std::to_string(rows.size()) + " of " +
+                           std::to_string(expected) + " trials of part " +
+                           std::to_string(part.shard.index) + " present)");
     }
   }
   return part;

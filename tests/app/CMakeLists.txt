@@ -12,4 +12,7 @@ if(UAVPLAN_MPI)
            COMMAND ${CMAKE_COMMAND} -DUAVPLAN=$<TARGET_FILE:uavplan> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_test
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.cmake)
+  # OpenMPI keeps process-lifetime allocations that LeakSanitizer would report (UAVPLAN_SANITIZE).
+  set_tests_properties(SweepCli.MpiMatchesSingleProcess
+                       PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 120)
 endif()
