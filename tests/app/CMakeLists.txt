@@ -4,6 +4,7 @@ uavplan_add_test(test_app_validate
 uavplan_add_test(test_app_plan SOURCES plan_cli_test.cpp
   LIBS uavplan::app_cli uavplan::mission uavplan::plan nlohmann_json::nlohmann_json)
 uavplan_add_test(test_app_sweep SOURCES sweep_cli_test.cpp LIBS uavplan::app_cli)
+target_compile_definitions(test_app_sweep PRIVATE UAVPLAN_MPI_BUILT=$<BOOL:${UAVPLAN_MPI}>)
 
 # `mpirun -np 2 uavplan sweep --mpi` writes the single process's sweep.csv, byte for byte, and
 # bad input ends every rank with exit 2 and one message (a few seconds).

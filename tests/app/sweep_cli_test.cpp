@@ -19,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::Not;
 using uavplan::testing::CliResult;
 using uavplan::testing::run;
 using uavplan::testing::TempDir;
@@ -129,6 +128,18 @@ TEST(SweepCli, RefusesBadShards) {
     EXPECT_EQ(r.code, 2) << bad;
     EXPECT_THAT(r.err, HasSubstr("--shard: expected I/N with 1 <= I <= N")) << bad;
   }
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST(SweepCli, MpiWithoutMpiBuildIsAUsageError) {
+  if (UAVPLAN_MPI_BUILT) {
+    GTEST_SKIP() << "built with MPI: SweepCli.MpiMatchesSingleProcess runs --mpi under mpirun";
+  }
+  TempDir dir;
+  const fs::path mission = dir.write("fig4.json", fig4_mission());
+  const CliResult r = run(sweep_args(mission, dir.path() / "out", {"--mpi"}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--mpi: this uavplan was built without MPI"));
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
