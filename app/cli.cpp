@@ -6,8 +6,10 @@
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -18,6 +20,19 @@
 
 namespace uavplan::app {
 namespace {
+
+/// True in the processes of `mpirun … --mpi` other than rank 0, judged from the launcher's
+/// environment because a command line that does not parse never reaches MPI_Init: only rank 0
+/// reports a usage error, so K ranks print one line, not K.
+bool quiet_mpi_rank(int argc, const char* const* argv) {
+  bool mpi = false;
+  for (int i = 1; i < argc; ++i) mpi = mpi || std::string_view(argv[i]) == "--mpi";
+  if (!mpi) return false;
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    if (const char* rank = std::getenv(name)) return std::string_view(rank) != "0";
+  }
+  return false;
+}
 
 CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
   CLI::App* sub = app.add_subcommand(
@@ -118,6 +133,22 @@ CLI::App* add_sweep(CLI::App& app, SweepCliOptions& o) {
                   "worker threads (0 = all cores; results do not depend on it)");
   sub->add_option("--seed", o.seed, "random seed (default: the mission's seed)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress bar on stderr");
+  sub->add_option("--shard", o.shard,
+                  "run part I of N (I/N, trials interleaved) and write DIR/sweep.part-I-of-N.csv "
+                  "for 'uavplan merge'");
+  sub->add_flag("--mpi", o.mpi,
+                "split the trials over the ranks of mpirun (rank 0 writes the outputs)");
+  return sub;
+}
+
+CLI::App* add_merge(CLI::App& app, MergeCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "merge", "Merge the part files of 'sweep --shard I/N' into sweep.csv and sweep.png");
+  sub->add_option("DIR", o.inputs, "folders holding sweep.part-I-of-N.csv files (or the files)")
+      ->required();
+  sub->add_option("-o,--output", o.output_dir, "output folder for sweep.csv and sweep.png")
+      ->required();
+  sub->add_flag("-q,--quiet", o.quiet, "no message on stderr");
   return sub;
 }
 
@@ -142,6 +173,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CLI::App* sweep_cmd = add_sweep(app, sweep);
   RadioCliOptions radio;
   CLI::App* radio_cmd = add_radio(app, radio);
+  MergeCliOptions merge;
+  CLI::App* merge_cmd = add_merge(app, merge);
 
   // CLI11 reports an unknown first word as "A subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -165,6 +198,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
     // One clear line; usage errors are "bad input" (exit 2), not CLI11's own codes.
+    if (quiet_mpi_rank(argc, argv)) return kExitBadInput;
     err << "uavplan: usage error: " << e.what() << " (run 'uavplan --help')\n";
     return kExitBadInput;
   }
@@ -177,6 +211,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (render_cmd->parsed()) return cmd_render(render, out, err);
     if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
     if (radio_cmd->parsed()) return cmd_radio(radio, out, err);
+    if (merge_cmd->parsed()) return cmd_merge(merge, out, err);
   } catch (...) {
     return report_current_exception(err);
   }
