@@ -69,9 +69,25 @@ MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& 
                        const Mission& m) {
   json doc;
   try {
-    doc = json::parse(json_text);
+    // The nesting limit comes first: a deeply nested value would overflow the stack when the
+    // lists are dumped and re-read below.
+    const json::parser_callback_t limit_depth = [&](int depth, json::parse_event_t event, json&) {
+      const bool opens =
+          event == json::parse_event_t::object_start || event == json::parse_event_t::array_start;
+      if (opens && depth >= MissionLimits::max_json_depth) {  // depth: levels already open
+        fail(src, "",
+             "expected at most " + std::to_string(MissionLimits::max_json_depth) +
+                 " levels of nested arrays/objects, got more");
+      }
+      return true;
+    };
+    doc = json::parse(json_text, limit_depth);
   } catch (const json::parse_error& e) {
     fail(src, "", std::string("expected JSON text (") + e.what() + ")");
+  } catch (const json::exception& e) {
+    // nlohmann refuses numbers beyond a double's range (out_of_range 406 "number overflow
+    // parsing '1e400'") while lexing; that is bad input too, not an internal error.
+    fail(src, "", std::string("expected JSON text with finite numbers (") + e.what() + ")");
   }
   std::string known;
   for (const char* k : kKeys) known += (known.empty() ? "" : ", ") + std::string(k);

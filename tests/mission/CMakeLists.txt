@@ -16,3 +16,5 @@ add_test(NAME Data.TowersExampleUpToDate
                  ${CMAKE_CURRENT_BINARY_DIR}/towers-example.csv ${CMAKE_COMMAND}
                  ${PROJECT_SOURCE_DIR}/data/towers-example.csv)
 uavplan_add_test(test_uav_model SOURCES uav_model_test.cpp LIBS uavplan::mission)
+# The update-file reader's bad inputs found by (or beyond the length limit of) its fuzzer.
+uavplan_add_test(test_update SOURCES update_test.cpp LIBS uavplan::mission)
