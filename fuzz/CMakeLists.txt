@@ -1,6 +1,6 @@
 # libFuzzer targets (configure with -DUAVPLAN_FUZZ=ON and CXX=clang++; scripts/fuzz-smoke.sh does).
-# The fuzzer is built from the mission sources directly so that the reader itself carries the
-# fuzzer's coverage instrumentation and ASan/UBSan, whatever the rest of the tree is built with.
+# The fuzzers are built from the reader libraries' sources directly, so that the readers carry the
+# fuzzer's coverage instrumentation and ASan/UBSan whatever the rest of the tree is built with.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "UAVPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
 endif()
@@ -8,24 +8,99 @@ endif()
 set(UAVPLAN_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                        -fno-omit-frame-pointer -g)
 
-# Every source of uavplan_mission, taken from the target so that the list cannot fall behind.
-get_target_property(uavplan_mission_sources uavplan_mission SOURCES)
-list(TRANSFORM uavplan_mission_sources PREPEND ${PROJECT_SOURCE_DIR}/mission/)
-add_executable(fuzz_mission_reader fuzz_mission_reader.cpp ${uavplan_mission_sources})
-target_include_directories(fuzz_mission_reader PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
-target_link_options(fuzz_mission_reader PRIVATE ${UAVPLAN_FUZZ_FLAGS})
-# channel/geometry value types are header-only for what the reader uses except to_string etc.:
-# link their libraries (uninstrumented is fine: the reader does not call into them).
-target_link_libraries(fuzz_mission_reader PRIVATE uavplan::channel uavplan::geometry
-                      nlohmann_json::nlohmann_json uavplan::geographiclib uavplan::libcsv
-                      uavplan::warnings)
+# The reader libraries whose sources are compiled with the fuzzer flags (once, as an object
+# library fuzz_objects_<lib> shared by every fuzzer). Any other library they link (channel,
+# geometry, nlohmann, ...) is linked as built: the readers' findings are in their own code. The
+# shared leaf uavplan_util, once it exists, is one of them: the readers are built on its JSON
+# reader.
+set(UAVPLAN_FUZZ_INSTRUMENTED uavplan_mission uavplan_plan)
+if(TARGET uavplan_util)
+  list(APPEND UAVPLAN_FUZZ_INSTRUMENTED uavplan_util)
+endif()
 
-# The OpenCelliD station-file reader (mission/station_file.cpp), built the same way.
-add_executable(fuzz_station_file fuzz_station_file.cpp ${uavplan_mission_sources})
-target_include_directories(fuzz_station_file PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(fuzz_station_file PRIVATE ${UAVPLAN_FUZZ_FLAGS})
-target_link_options(fuzz_station_file PRIVATE ${UAVPLAN_FUZZ_FLAGS})
-target_link_libraries(fuzz_station_file PRIVATE uavplan::channel uavplan::geometry
-                      nlohmann_json::nlohmann_json uavplan::geographiclib uavplan::libcsv
-                      uavplan::warnings)
+# The real name of a library as written in a link list (an alias such as uavplan::mission
+# resolves to uavplan_mission).
+function(uavplan_fuzz_real_name out dep)
+  set(real ${dep})
+  if(TARGET ${dep})
+    get_target_property(aliased ${dep} ALIASED_TARGET)
+    if(aliased)
+      set(real ${aliased})
+    endif()
+  endif()
+  set(${out} ${real} PARENT_SCOPE)
+endfunction()
+
+# fuzz_objects_<lib>: every source of lib (its SOURCES property, so the list cannot fall behind)
+# with the fuzzer flags. It links what lib links, with each instrumented library replaced by its
+# own fuzz_objects_ target: linking the uninstrumented archive too would give two copies of a
+# reader. Sets <out> to the instrumented libraries lib links.
+function(uavplan_fuzz_objects lib out)
+  set(instrumented_deps)
+  get_target_property(deps ${lib} LINK_LIBRARIES)
+  if(NOT deps)
+    set(deps)
+  endif()
+  foreach(dep IN LISTS deps)
+    uavplan_fuzz_real_name(real ${dep})
+    if(real IN_LIST UAVPLAN_FUZZ_INSTRUMENTED)
+      list(APPEND instrumented_deps ${real})
+    endif()
+  endforeach()
+  set(${out} ${instrumented_deps} PARENT_SCOPE)
+  if(TARGET fuzz_objects_${lib})
+    return()
+  endif()
+  get_target_property(lib_sources ${lib} SOURCES)
+  get_target_property(lib_dir ${lib} SOURCE_DIR)
+  set(sources)
+  foreach(src IN LISTS lib_sources)
+    cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY ${lib_dir})
+    list(APPEND sources ${src})
+  endforeach()
+  add_library(fuzz_objects_${lib} OBJECT ${sources})
+  target_include_directories(fuzz_objects_${lib} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(fuzz_objects_${lib} PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+  target_link_libraries(fuzz_objects_${lib} PRIVATE uavplan::warnings)
+  foreach(dep IN LISTS deps)
+    uavplan_fuzz_real_name(real ${dep})
+    if(real IN_LIST UAVPLAN_FUZZ_INSTRUMENTED)
+      target_link_libraries(fuzz_objects_${lib} PUBLIC fuzz_objects_${real})
+    elseif(NOT real STREQUAL "uavplan_warnings")
+      target_link_libraries(fuzz_objects_${lib} PUBLIC ${dep})
+    endif()
+  endforeach()
+endfunction()
+
+# uavplan_add_fuzzer(NAME SOURCE file.cpp TARGETS lib...): the fuzzer NAME from SOURCE and the
+# instrumented objects of the libraries TARGETS and of every instrumented library they link. An
+# object library's objects reach only the targets that link it directly, so the closure is
+# linked here one by one.
+function(uavplan_add_fuzzer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SOURCE" "TARGETS")
+  set(queue ${arg_TARGETS})
+  set(done)
+  while(queue)
+    list(POP_FRONT queue lib)
+    if(lib IN_LIST done)
+      continue()
+    endif()
+    list(APPEND done ${lib})
+    uavplan_fuzz_objects(${lib} deps)
+    list(APPEND queue ${deps})
+  endwhile()
+  add_executable(${name} ${arg_SOURCE})
+  target_compile_options(${name} PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${UAVPLAN_FUZZ_FLAGS})
+  list(TRANSFORM done PREPEND fuzz_objects_)
+  target_link_libraries(${name} PRIVATE ${done} uavplan::warnings)
+endfunction()
+
+# The mission reader (mission/mission_io), the OpenCelliD station-file reader
+# (mission/station_file), the update-file reader of `uavplan replan` (mission/update) and the
+# plan-file reader (plan/plan_io).
+uavplan_add_fuzzer(fuzz_mission_reader SOURCE fuzz_mission_reader.cpp TARGETS uavplan_mission)
+uavplan_add_fuzzer(fuzz_station_file SOURCE fuzz_station_file.cpp TARGETS uavplan_mission)
+uavplan_add_fuzzer(fuzz_update_reader SOURCE fuzz_update_reader.cpp TARGETS uavplan_mission)
+uavplan_add_fuzzer(fuzz_plan_reader SOURCE fuzz_plan_reader.cpp TARGETS uavplan_mission
+                   uavplan_plan)
