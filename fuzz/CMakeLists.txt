@@ -5,6 +5,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "UAVPLAN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
 endif()
 
+# uavplan_util links Threads::Threads, found in util/ (an imported target is not visible here).
+find_package(Threads REQUIRED)
+
 set(UAVPLAN_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                        -fno-omit-frame-pointer -g)
 
@@ -67,6 +70,11 @@ function(uavplan_fuzz_objects lib out)
     if(real IN_LIST UAVPLAN_FUZZ_INSTRUMENTED)
       target_link_libraries(fuzz_objects_${lib} PUBLIC fuzz_objects_${real})
     elseif(NOT real STREQUAL "uavplan_warnings")
+      # Imported targets are visible only below the folder that found them.
+      if(dep MATCHES "::" AND NOT TARGET ${dep})
+        message(FATAL_ERROR "fuzz: ${lib} links ${dep}, which is not visible here: find it in "
+                            "cmake/Dependencies.cmake (or in fuzz/CMakeLists.txt)")
+      endif()
       target_link_libraries(fuzz_objects_${lib} PUBLIC ${dep})
     endif()
   endforeach()
