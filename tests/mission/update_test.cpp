@@ -1,6 +1,6 @@
 // The update-file reader (mission/update) on input the fuzzer (fuzz/fuzz_update_reader.cpp) found
-// or that it cannot reach within its length limit: every such input must be an InputError naming
-// the file, never another exception or a crash.
+// or that it cannot reach within its length limit: every such input must be a one-line InputError
+// naming the file, never another exception or a crash.
 #include "mission/update.hpp"
 
 #include <gmock/gmock.h>
@@ -69,6 +69,29 @@ TEST(UpdateReader, NestingUpToTheMissionLimitIsRead) {
   const std::string what = update_error(text);
   EXPECT_THAT(what, HasSubstr("u.json: /add_no_fly_cells/0"));
   EXPECT_THAT(what, ::testing::Not(HasSubstr("levels of nested")));
+}
+
+// A key or an id from the input may hold control characters; the error stays one line (SPEC: one
+// clear message) with them written as \n, \t or \xHH. The update fuzzer found a key "a\nb".
+TEST(UpdateReader, ControlCharactersInKeysAndIdsStayOnOneLine) {
+  const std::string key = update_error(R"({ "add\nzones\u0001": [] })");
+  EXPECT_THAT(key, HasSubstr("u.json: /add\\nzones\\x01: unknown field"));
+  EXPECT_EQ(key.find('\n'), std::string::npos) << key;
+  const std::string id = update_error(R"({ "remove_base_stations": ["g\t1\n"] })");
+  EXPECT_THAT(id, HasSubstr("got \"g\\t1\\n\""));
+  EXPECT_EQ(id.find('\n'), std::string::npos) << id;
+}
+
+TEST(MissionReaderError, AKeyWithANewlineStaysOnOneLine) {
+  try {
+    (void)uavplan::mission::parse_mission(R"({ "uav": { "speed\nmps": 1 } })", "m.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_THAT(what, HasSubstr("m.json: /uav/speed\\nmps: unknown field"));
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_EQ(e.pointer(), "/uav/speed\nmps");  // the pointer itself is the exact key
+  }
 }
 
 }  // namespace
