@@ -96,7 +96,7 @@ MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& 
   for (const auto& item : doc.items()) {
     if (std::none_of(std::begin(kKeys), std::end(kKeys),
                      [&](const char* k) { return item.key() == k; })) {
-      fail(src, "/" + item.key(), "unknown field; expected one of " + known);
+      fail(src, detail::child("", item.key()), "unknown field; expected one of " + known);
     }
   }
   MapUpdate u;
@@ -130,7 +130,7 @@ MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& 
       }
       for (const auto& item : a[i].items()) {
         if (item.key() != "id" && item.key() != "position_m") {
-          fail(src, p + "/" + item.key(), "unknown field; expected id or position_m");
+          fail(src, detail::child(p, item.key()), "unknown field; expected id or position_m");
         }
       }
       if (!a[i].contains("id") || !a[i]["id"].is_string()) {

@@ -94,4 +94,11 @@ TEST(MissionReaderError, AKeyWithANewlineStaysOnOneLine) {
   }
 }
 
+// RFC 6901: '~' and '/' in a key are written ~0 and ~1 in the pointer.
+TEST(UpdateReader, UnknownKeysAreEscapedInThePointer) {
+  EXPECT_THAT(update_error(R"({ "add/zones~": [] })"), HasSubstr("u.json: /add~1zones~0: unknown"));
+  EXPECT_THAT(update_error(R"({ "move_base_stations": [ { "id": "g1", "p/m": [1, 2, 3] } ] })"),
+              HasSubstr("u.json: /move_base_stations/0/p~1m: unknown"));
+}
+
 }  // namespace
