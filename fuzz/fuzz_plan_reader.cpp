@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "fuzz/input_error_check.hpp"
 #include "plan/plan_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -16,13 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     plan = uavplan::plan::parse_plan(text, "fuzz/plan.json");
   } catch (const uavplan::mission::InputError& e) {
-    // The expected outcome for bad input; its contract (SPEC): one line, a JSON pointer or none.
-    const std::string_view what = e.what();
-    const std::string& pointer = e.pointer();
-    if (what.find('\n') != std::string_view::npos || e.message().empty() ||
-        (!pointer.empty() && pointer.front() != '/')) {
-      __builtin_trap();
-    }
+    // The expected outcome for bad input, if its message keeps the contract.
+    if (!uavplan::fuzz::well_formed(e)) __builtin_trap();
     return 0;
   }
   // The reader refuses non-finite numbers, so the writer (which throws on them) must not throw,

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "fuzz/input_error_check.hpp"
 #include "mission/mission_io.hpp"
 #include "mission/update.hpp"
 
@@ -76,13 +77,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     update = uavplan::mission::parse_update(text, "fuzz/update.json", mission);
   } catch (const uavplan::mission::InputError& e) {
-    // The expected outcome for bad input; its contract (SPEC): one line, a JSON pointer or none.
-    const std::string_view what = e.what();
-    const std::string& pointer = e.pointer();
-    if (what.find('\n') != std::string_view::npos || e.message().empty() ||
-        (!pointer.empty() && pointer.front() != '/')) {
-      __builtin_trap();
-    }
+    // The expected outcome for bad input, if its message keeps the contract.
+    if (!uavplan::fuzz::well_formed(e)) __builtin_trap();
     return 0;
   }
   check_applied(mission, update);
