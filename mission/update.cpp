@@ -100,7 +100,7 @@ MapUpdate parse_update(std::string_view json_text, const std::filesystem::path& 
       }
       for (const auto& item : a[i].items()) {
         if (item.key() != "id" && item.key() != "position_m") {
-          fail(src, p + "/" + item.key(), "unknown field; expected id or position_m");
+          fail(src, util::child(p, item.key()), "unknown field; expected id or position_m");
         }
       }
       if (!a[i].contains("id") || !a[i]["id"].is_string()) {
