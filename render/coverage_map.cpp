@@ -1,10 +1,12 @@
-// The coverage heat map (best SNR, paper eqs. 1–2, at one altitude): render_coverage_map and
-// coverage_map_px.
+// The coverage heat map at one altitude: the best SNR (paper eqs. 1–2) for free space with
+// isotropic stations, the best station's coverage probability p otherwise (TR 36.777, sector
+// antennas with their boresight drawn); render_coverage_map and coverage_map_px.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,8 +49,17 @@ struct SnrRaster {
   double max_db{-1e300};
 };
 
+/// True for the paper's radio (free space, isotropic stations): the map shows the SNR. Otherwise
+/// coverage is a probability (SPEC "Radio models") and the map shows the best station's p.
+bool paper_radio(const mission::Mission& m) {
+  return m.radio.model == channel::RadioModel::free_space &&
+         std::none_of(m.base_stations.begin(), m.base_stations.end(),
+                      [](const channel::BaseStation& b) { return b.antenna.has_value(); });
+}
+
 SnrRaster snr_raster(const mission::Mission& m, double altitude_m, int nx, int ny) {
   const channel::CoverageField field(m.base_stations, m.radio);
+  const bool paper = paper_radio(m);
   const double W = m.grid.width_m(), H = m.grid.height_m();
   SnrRaster r;
   r.nx = nx;
@@ -60,7 +71,8 @@ SnrRaster snr_raster(const mission::Mission& m, double altitude_m, int nx, int n
     for (int i = 0; i < nx; ++i) {
       const Eigen::Vector3d q((i + 0.5) * W / nx, y, altitude_m);
       const auto k = static_cast<std::size_t>(j) * nx + i;
-      r.snr_db[k] = field.best_snr_db(q);
+      // snr_db holds p in [0, 1] for the probabilistic models (the raster's value, whatever it is).
+      r.snr_db[k] = paper ? field.best_snr_db(q) : field.best_coverage_probability(q);
       r.covered[k] = field.covered(q) ? 1 : 0;
       r.max_db = std::max(r.max_db, r.snr_db[k]);
     }
@@ -164,6 +176,13 @@ struct MapOverlay {
         c.polygon({{xx, yy - r}, {xx + 0.75 * r, yy}, {xx, yy + r}, {xx - 0.75 * r, yy}});
       }
       c.fill_and_stroke(ground ? p.paper : Color::of(p.aerial), p.ink, 1.4);
+      if (st.antenna) {
+        // The sector's boresight (azimuth clockwise from north), 600 m long on the map.
+        const double az = st.antenna->azimuth_deg * std::numbers::pi / 180.0;
+        const double len = 600.0 * scale;
+        c.line(xx, yy, xx + len * std::sin(az), yy - len * std::cos(az));
+        c.stroke(p.ink, 2.0 * std::max(1.0, s));
+      }
       c.set_color(p.paper);
       c.text(st.id, xx + r + 3, yy - 2, 0.0, 1.0);
     }
@@ -201,10 +220,12 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   const SnrRaster raster =
       snr_raster(m, altitude_m, std::clamp(static_cast<int>(a.right - a.left), 2, 1200),
                  std::clamp(static_cast<int>(a.bottom - a.top), 2, 1200));
-  const double thr = m.radio.min_snr_db;
-  const double vmin = std::floor((thr - 20.0) / 5.0) * 5.0;
+  const bool paper = paper_radio(m);
+  const double thr = paper ? m.radio.min_snr_db : m.radio.min_coverage_probability;
+  const double vmin = paper ? std::floor((thr - 20.0) / 5.0) * 5.0 : 0.0;
   const double vmax =
-      std::max(vmin + 10.0, std::ceil(std::min(raster.max_db, thr + 60.0) / 5.0) * 5.0);
+      paper ? std::max(vmin + 10.0, std::ceil(std::min(raster.max_db, thr + 60.0) / 5.0) * 5.0)
+            : 1.0;
   paint_raster(c, a, raster, vmin, vmax, p);
   cairo_save(c.cr());
   a.clip(c);
@@ -221,7 +242,8 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   const double cb_l = a.right + 22.0 * s, cb_w = 20.0 * s;
   detail::draw_colorbar(
       c, cb_l, a.top, cb_w, a.bottom - a.top, vmin, vmax, [](double t) { return viridis(t); },
-      "best SNR (dB)", 12.0 * s, detail::nice_ticks(vmin, vmax, 8));
+      paper ? "best SNR (dB)" : "best coverage probability p", 12.0 * s,
+      detail::nice_ticks(vmin, vmax, 8));
   {
     const double y = a.top + (a.bottom - a.top) * (1.0 - (thr - vmin) / (vmax - vmin));
     c.line(cb_l - 4, y, cb_l + cb_w + 4, y);
@@ -231,7 +253,8 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   // Legend under the title line, outside the map.
   const Color nf = Color::of(p.no_fly);
   std::vector<LegendEntry> e{
-      {fmt("coverage edge (SNR = %.0f dB)", thr), p.contour_key, LegendKind::line},
+      {paper ? fmt("coverage edge (SNR = %.0f dB)", thr) : fmt("coverage edge (p = %.2f)", thr),
+       p.contour_key, LegendKind::line},
       {"not covered (dimmed)", p.uncovered_key, LegendKind::patch, p.uncovered_key_edge},
       {"no-fly cell / zone", nf.with_alpha(0.6), LegendKind::patch, nf},
       {"power station", Color::of(p.power_station), LegendKind::patch, p.legend_edge},
@@ -242,8 +265,13 @@ void render_coverage_map(const mission::Mission& m, double altitude_m, const Fig
   std::string title = o.title;
   if (title.empty()) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s — best SNR at %.0f m (paper eqs. 1–2)", m.name.c_str(),
-                  altitude_m);
+    if (paper) {
+      std::snprintf(buf, sizeof buf, "%s — best SNR at %.0f m (paper eqs. 1–2)", m.name.c_str(),
+                    altitude_m);
+    } else {
+      std::snprintf(buf, sizeof buf, "%s — coverage probability at %.0f m (%s)", m.name.c_str(),
+                    altitude_m, channel::to_string(m.radio.model));
+    }
     title = buf;
   }
   detail::draw_title(c, title, 28.0 * s, 18.0 * s);
