@@ -13,7 +13,9 @@
 #include "channel/channel.hpp"
 #include "geometry/grid.hpp"
 #include "mission/mission_io.hpp"
+#include "mission/station_file.hpp"
 #include "mission/uav_model.hpp"
+#include "util/json_reader.hpp"
 
 namespace uavplan::app {
 namespace {
@@ -135,6 +137,14 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     << " obstacles, " << m.base_stations.size() << " base stations (" << ground << " ground, "
     << aerial << " aerial)\n";
   o << "octomap     " << (m.octomap_path ? m.octomap_path->string() : std::string("none")) << "\n";
+  // Geo-referenced missions only (SPEC "Geo-referencing"): other summaries stay as they were.
+  if (m.origin) {
+    o << "origin      lat " << util::format_number(m.origin->lat_deg) << " deg, lon "
+      << util::format_number(m.origin->lon_deg) << " deg, " << util::format_number(m.origin->alt_m)
+      << " m (WGS84 ellipsoidal height)\n";
+  }
+  for (const auto& f : m.station_files)
+    o << "stations    " << f.path.string() << ": " << mission::summary_line(f.counts) << "\n";
 
   const int moves = mission::battery_range_moves(m.uav, m.grid.cell_m);
   if (u.energy_model == mission::EnergyModel::rotary_wing) {

@@ -6,6 +6,7 @@
 // sources in the paper are listed in docs/mission.md ("Defaults"), linked from README.md.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "channel/channel.hpp"
 #include "geometry/grid.hpp"
 #include "geometry/shapes.hpp"
+#include "mission/geo.hpp"
 #include "mission/uav_model.hpp"
 #include "util/input_error.hpp"
 
@@ -50,6 +52,26 @@ struct FineConfig {
   FineMethod method{FineMethod::q};
 };
 
+/// Row counts of one station file, for `validate`'s summary (mission/station_file.hpp reads
+/// them). rows = kept + other_radio + outside + duplicate.
+struct StationFileCounts {
+  std::size_t rows{0};  ///< data rows (the header and empty lines not counted)
+  std::size_t kept{0};
+  std::size_t other_radio{0};
+  std::size_t outside{0};
+  std::size_t duplicate{0};
+  bool header{false};  ///< the file started with the header row
+  friend bool operator==(const StationFileCounts&, const StationFileCounts&) = default;
+};
+
+/// One entry of SPEC `station_files`, as read: the file (resolved against the mission's folder)
+/// and what became of its rows. Its towers are in Mission::base_stations.
+struct StationFileSource {
+  std::filesystem::path path;
+  std::string format{"opencellid"};
+  StationFileCounts counts;
+};
+
 /// A whole mission, validated: every cell inside the grid, sizes bounded, values finite.
 struct Mission {
   std::string name{"mission"};
@@ -64,7 +86,11 @@ struct Mission {
   std::vector<geometry::Box> obstacles;
   std::optional<std::filesystem::path> octomap_path;  ///< resolved against the mission's folder
   channel::RadioParams radio;
+  /// Listed stations first, then the towers kept from station_files, in file order.
   std::vector<channel::BaseStation> base_stations;
+  /// SPEC `origin`: the WGS84 position of the area's corner (none: a mission in metres only).
+  std::optional<GeoOrigin> origin;
+  std::vector<StationFileSource> station_files;  ///< SPEC `station_files`, in mission order
   CoarseConfig coarse;
   FineConfig fine;
   std::filesystem::path source;  ///< the file it was read from (empty when built in code)

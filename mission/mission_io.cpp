@@ -15,9 +15,12 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <unordered_set>
 #include <utility>
 
 #include "geometry/world.hpp"
+#include "mission/geo.hpp"
+#include "mission/station_file.hpp"
 #include "util/json_reader.hpp"
 
 namespace uavplan::mission {
@@ -183,6 +186,8 @@ std::vector<geometry::MacroCell> read_cells(const Reader& r, const json& j, cons
 }
 
 const Range kCoordinate{-1e7, 1e7, false, false, "m"};
+// A station file's towers stand this high unless it says otherwise (SPEC's example: 25 m).
+constexpr double kDefaultTowerHeight_m = 25.0;
 
 std::vector<geometry::NoFlyZone> read_zones(const Reader& r, const json& j) {
   const std::string p = "/no_fly_zones";
@@ -222,28 +227,38 @@ std::vector<geometry::Box> read_obstacles(const Reader& r, const json& j) {
   return boxes;
 }
 
-std::filesystem::path read_octomap(const Reader& r, const json& j,
-                                   const std::filesystem::path& source) {
-  const std::string p = "/octomap";
+/// A file named by the mission (`octomap`, a station file's `path`): resolved against the
+/// mission's folder, and required to exist as a regular file. `what` names it in messages
+/// ("OctoMap file").
+std::filesystem::path read_input_file(const Reader& r, const json& j, const std::string& p,
+                                      const std::filesystem::path& source, const std::string& what,
+                                      std::string& got) {
   const std::string name = r.string(j, p, 4096);
   std::filesystem::path path(name);
   if (path.is_relative()) path = source.parent_path() / path;
   path = path.lexically_normal();
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
-  const std::string got =
-      describe(j) +
-      (path.string() == name ? std::string() : " (resolved to " + path.string() + ")");
+  got = describe(j) +
+        (path.string() == name ? std::string() : " (resolved to " + path.string() + ")");
   if (ec || !std::filesystem::exists(st)) {
-    r.fail(p, "expected an existing OctoMap file (relative to the mission's folder), got " + got +
+    r.fail(p, "expected an existing " + what + " (relative to the mission's folder), got " + got +
                   ": no such file");
   }
   if (std::filesystem::is_directory(st)) {
-    r.fail(p, "expected an OctoMap file, got " + got + ": a directory");
+    r.fail(p, "expected an " + what + ", got " + got + ": a directory");
   }
   if (!std::filesystem::is_regular_file(st)) {
-    r.fail(p, "expected an OctoMap file, got " + got + ": not a regular file");
+    r.fail(p, "expected an " + what + ", got " + got + ": not a regular file");
   }
+  return path;
+}
+
+std::filesystem::path read_octomap(const Reader& r, const json& j,
+                                   const std::filesystem::path& source) {
+  const std::string p = "/octomap";
+  std::string got;
+  const std::filesystem::path path = read_input_file(r, j, p, source, "OctoMap file", got);
   // Open it now (as geometry::World will): a corrupt file is bad input here, at validate, not an
   // internal error half-way through planning.
   try {
@@ -252,6 +267,87 @@ std::filesystem::path read_octomap(const Reader& r, const json& j,
     r.fail(p, "expected an OctoMap .bt or .ot file, got " + got + ": " + e.reason());
   }
   return path;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Geo-referenced positions (SPEC "Geo-referencing"): latitude/longitude through the mission's
+// GeoFrame, refused without an origin or outside the area.
+
+GeoOrigin read_origin(const Reader& r, const json& j) {
+  const Obj o(r, j, "/origin", {"lat_deg", "lon_deg", "alt_m"});
+  GeoOrigin g;
+  g.lat_deg = r.number(o.require("lat_deg"), o.at("lat_deg"), {-90.0, 90.0, false, false, "deg"});
+  g.lon_deg = r.number(o.require("lon_deg"), o.at("lon_deg"), {-180.0, 180.0, false, false, "deg"});
+  // Ellipsoidal heights of the ground lie within about [-110, 8900] m on Earth.
+  g.alt_m = r.number(o.require("alt_m"), o.at("alt_m"),
+                     {-1000.0, 10000.0, false, false, "m (WGS84 ellipsoidal height)"});
+  return g;
+}
+
+/// The origin's own meridian and parallel come out of GeographicLib at ±1e-10 m: a position on
+/// the area's west or south edge is inside (x or y = 0), not 1e-10 m outside it.
+Eigen::Vector2d snap_to_area(Eigen::Vector2d xy) {
+  constexpr double kEdgeTolerance_m = 1e-6;
+  for (int k = 0; k < 2; ++k)
+    if (xy[k] < 0.0 && xy[k] > -kEdgeTolerance_m) xy[k] = 0.0;
+  return xy;
+}
+
+/// The world-frame x, y of the `lat_deg`/`lon_deg` pair of the object `o`, which must lie inside
+/// the area. `what` names the thing placed ("a base station").
+Eigen::Vector2d read_geo_xy(const Reader& r, const Obj& o, const std::optional<GeoFrame>& frame,
+                            const geometry::GridSpec& g, const char* what) {
+  if (!frame) {
+    const char* key = o.find("lat_deg") ? "lat_deg" : "lon_deg";
+    r.fail(o.at(key), std::string("expected a mission /origin (the WGS84 position of the area's "
+                                  "corner) to place ") +
+                          what + " by latitude/longitude, got no /origin");
+  }
+  const double lat =
+      r.number(o.require("lat_deg"), o.at("lat_deg"), {-90.0, 90.0, false, false, "deg"});
+  const double lon =
+      r.number(o.require("lon_deg"), o.at("lon_deg"), {-180.0, 180.0, false, false, "deg"});
+  const Eigen::Vector2d xy = snap_to_area(frame->horizontal_m(lat, lon));
+  if (!geometry::macro_cell_of_checked(g, xy)) {
+    // Name the coordinate that leaves the area: longitude for x (east), latitude for y (north).
+    const bool x_out = !(xy.x() >= 0.0 && xy.x() < g.width_m());
+    r.fail(o.at(x_out ? "lon_deg" : "lat_deg"),
+           std::string("expected ") + what + " inside the area (x in [0, " + fmt(g.width_m()) +
+               ") m east and y in [0, " + fmt(g.height_m()) +
+               ") m north of the /origin), got lat_deg " + fmt(lat) + ", lon_deg " + fmt(lon) +
+               " at x = " + fmt(std::round(xy.x() * 10.0) / 10.0) +
+               " m, y = " + fmt(std::round(xy.y() * 10.0) / 10.0) + " m");
+  }
+  return xy;
+}
+
+/// SPEC `power_stations`: cells [row, col] or, with an origin, {lat_deg, lon_deg} (the macro cell
+/// holding that position); each cell once.
+std::vector<geometry::MacroCell> read_power_stations(const Reader& r, const json& j,
+                                                     const geometry::GridSpec& g,
+                                                     const std::optional<GeoFrame>& frame) {
+  const std::string p = "/power_stations";
+  r.array(j, p, "cells [row, col]", g.macro_count());
+  std::vector<geometry::MacroCell> cells;
+  std::vector<int> first_index(g.macro_count(), -1);
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    geometry::MacroCell c;
+    if (j[i].is_object()) {
+      const Obj o(r, j[i], child(p, i), {"lat_deg", "lon_deg"});
+      c = *geometry::macro_cell_of_checked(g, read_geo_xy(r, o, frame, g, "a power station"));
+    } else {
+      c = r.cell(j[i], child(p, i), g);
+    }
+    int& first = first_index[geometry::macro_index(g, c)];
+    if (first >= 0) {
+      r.fail(child(p, i), "expected each cell once, got " + geometry::to_string(c) +
+                              " again (first at " + child(p, static_cast<std::size_t>(first)) +
+                              ")");
+    }
+    first = static_cast<int>(i);
+    cells.push_back(c);
+  }
+  return cells;
 }
 
 channel::RadioParams read_radio(const Reader& r, const json& j) {
@@ -311,13 +407,20 @@ channel::SectorAntenna read_antenna(const Reader& r, const json& j, const std::s
   return a;
 }
 
-std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json& j) {
+const Range kHeight{0.0, 1e5, false, false, "m"};
+const Range kTxPower{-30.0, 60.0, false, false, "dBm"};
+
+std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json& j,
+                                                     const geometry::GridSpec& g,
+                                                     const std::optional<GeoFrame>& frame) {
   const std::string p = "/base_stations";
   r.array(j, p, "stations", MissionLimits::max_base_stations);
   std::vector<channel::BaseStation> stations;
   std::vector<std::pair<std::string, std::size_t>> ids;  // sorted (id, index) for duplicates
   for (std::size_t i = 0; i < j.size(); ++i) {
-    const Obj o(r, j[i], child(p, i), {"id", "type", "position_m", "tx_power_dbm", "antenna"});
+    const Obj o(
+        r, j[i], child(p, i),
+        {"id", "type", "position_m", "lat_deg", "lon_deg", "height_m", "tx_power_dbm", "antenna"});
     channel::BaseStation s;
     s.id = r.string(o.require("id"), o.at("id"), 64);
     for (std::size_t k = 0; k < stations.size(); ++k) {
@@ -335,23 +438,116 @@ std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json
         r.fail(o.at("type"), "expected \"ground\" or \"aerial\", got " + describe(*v));
       }
     }
-    const json& pos = o.require("position_m");
-    const std::string pp = o.at("position_m");
-    if (!pos.is_array() || pos.size() != 3) {
-      r.fail(pp, "expected a point [x, y, z] (x, y in " + kCoordinate.text() +
-                     ", z in [0, 100000] m), got " + describe(pos));
+    if (o.find("lat_deg") || o.find("lon_deg") || o.find("height_m")) {
+      // SPEC: with an origin, lat_deg/lon_deg/height_m instead of position_m.
+      if (o.find("position_m")) {
+        r.fail(o.at("position_m"),
+               "expected either position_m or lat_deg/lon_deg/height_m, got both");
+      }
+      const Eigen::Vector2d xy = read_geo_xy(r, o, frame, g, "a base station");
+      const double z = r.number(o.require("height_m"), o.at("height_m"), kHeight);
+      s.position_m = {xy.x(), xy.y(), z};
+    } else {
+      const json& pos = o.require("position_m");
+      const std::string pp = o.at("position_m");
+      if (!pos.is_array() || pos.size() != 3) {
+        r.fail(pp, "expected a point [x, y, z] (x, y in " + kCoordinate.text() +
+                       ", z in [0, 100000] m), got " + describe(pos));
+      }
+      const double x = r.number(pos[0], child(pp, std::size_t{0}), kCoordinate);
+      const double y = r.number(pos[1], child(pp, std::size_t{1}), kCoordinate);
+      const double z = r.number(pos[2], child(pp, std::size_t{2}), kHeight);
+      s.position_m = {x, y, z};
     }
-    const double x = r.number(pos[0], child(pp, std::size_t{0}), kCoordinate);
-    const double y = r.number(pos[1], child(pp, std::size_t{1}), kCoordinate);
-    const double z = r.number(pos[2], child(pp, std::size_t{2}), {0.0, 1e5, false, false, "m"});
-    s.position_m = {x, y, z};
     if (const json* v = o.find("tx_power_dbm")) {
-      s.tx_power_dbm = r.number(*v, o.at("tx_power_dbm"), {-30.0, 60.0, false, false, "dBm"});
+      s.tx_power_dbm = r.number(*v, o.at("tx_power_dbm"), kTxPower);
     }
     if (const json* v = o.find("antenna")) s.antenna = read_antenna(r, *v, o.at("antenna"));
     stations.push_back(std::move(s));
   }
   return stations;
+}
+
+/// SPEC `station_files`: towers read from each file (mission/station_file), appended to the
+/// mission's base stations as ground stations at height_m. A tower whose id an earlier station
+/// already has (a listed one, or one from an earlier file) is a duplicate like a repeated row
+/// within a file: the first is kept, the later one counted.
+void read_station_files(const Reader& r, const json& j, const std::filesystem::path& source,
+                        const std::optional<GeoFrame>& frame, Mission& m) {
+  const std::string p = "/station_files";
+  r.array(j, p, "station files", MissionLimits::max_station_files);
+  std::unordered_set<std::string> ids;
+  for (const auto& s : m.base_stations) ids.insert(s.id);
+  std::size_t from_files = 0;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string pi = child(p, i);
+    const Obj o(r, j[i], pi, {"path", "format", "radio", "height_m", "tx_power_dbm"});
+    const json& format = o.require("format");
+    if (!format.is_string() || format.get_ref<const std::string&>() != "opencellid") {
+      r.fail(o.at("format"),
+             "expected \"opencellid\" (OpenCelliD's CSV layout), got " + describe(format));
+    }
+    StationFileFilter filter;
+    if (const json* v = o.find("radio")) {
+      const std::string pr = o.at("radio");
+      std::string names;
+      for (const char* k : kOpenCellIdRadios) names += std::string(names.empty() ? "" : ", ") + k;
+      r.array(*v, pr, "radio names", std::size(kOpenCellIdRadios));
+      if (v->empty())
+        r.fail(pr, "expected a non-empty array of radio names (" + names + "), got []");
+      for (std::size_t k = 0; k < v->size(); ++k) {
+        const json& e = (*v)[k];
+        const bool known =
+            e.is_string() &&
+            std::any_of(std::begin(kOpenCellIdRadios), std::end(kOpenCellIdRadios),
+                        [&](const char* n) { return e.get_ref<const std::string&>() == n; });
+        if (!known) r.fail(child(pr, k), "expected one of " + names + ", got " + describe(e));
+        if (std::find(filter.radios.begin(), filter.radios.end(), e.get<std::string>()) !=
+            filter.radios.end()) {
+          r.fail(child(pr, k), "expected each radio once, got " + describe(e) + " again");
+        }
+        filter.radios.push_back(e.get<std::string>());
+      }
+    }
+    double height_m = kDefaultTowerHeight_m;
+    if (const json* v = o.find("height_m")) height_m = r.number(*v, o.at("height_m"), kHeight);
+    double tx_power_dbm = channel::BaseStation{}.tx_power_dbm;
+    if (const json* v = o.find("tx_power_dbm"))
+      tx_power_dbm = r.number(*v, o.at("tx_power_dbm"), kTxPower);
+    if (!frame) {
+      r.fail(pi,
+             "expected a mission /origin (the WGS84 position of the area's corner) to place "
+             "the towers of a station file, got no /origin");
+    }
+    std::string got;
+    const std::filesystem::path path =
+        read_input_file(r, o.require("path"), o.at("path"), source, "OpenCelliD CSV file", got);
+
+    const geometry::GridSpec& g = m.grid;
+    filter.inside = [&g](const Eigen::Vector2d& xy) {
+      return geometry::macro_cell_of_checked(g, snap_to_area(xy)).has_value();
+    };
+    // StationFileError (FILE:LINE: COLUMN: ...) is an InputError: it reaches the CLI as it is.
+    StationFileResult file = read_opencellid(path, *frame, filter, path.string());
+    StationFileSource info{path, "opencellid", file.counts};
+    for (const CellTower& t : file.towers) {
+      if (!ids.insert(t.id).second) {
+        ++info.counts.duplicate;
+        --info.counts.kept;
+        continue;
+      }
+      if (++from_files > MissionLimits::max_station_file_towers) {
+        r.fail(pi, "expected at most " + std::to_string(MissionLimits::max_station_file_towers) +
+                       " towers kept from the station files in total (narrow the radio filter), "
+                       "got more at " +
+                       path.string() + ":" + std::to_string(t.line));
+      }
+      const Eigen::Vector2d xy = snap_to_area(t.position_m);
+      m.base_stations.push_back(
+          {t.id, channel::StationType::ground, {xy.x(), xy.y(), height_m}, tx_power_dbm});
+    }
+    m.station_files.push_back(std::move(info));
+  }
 }
 
 CoarseConfig read_coarse(const Reader& r, const json& j) {
@@ -395,10 +591,10 @@ FineConfig read_fine(const Reader& r, const json& j) {
 }
 
 Mission read_document(const Reader& r, const json& doc, const std::filesystem::path& source) {
-  const Obj o(
-      r, doc, "",
-      {"name", "seed", "grid", "uav", "start", "destination", "power_stations", "no_fly_cells",
-       "no_fly_zones", "obstacles", "octomap", "radio", "base_stations", "coarse", "fine"});
+  const Obj o(r, doc, "",
+              {"name", "seed", "grid", "uav", "start", "destination", "power_stations",
+               "no_fly_cells", "no_fly_zones", "obstacles", "octomap", "radio", "base_stations",
+               "coarse", "fine", "origin", "station_files"});
   Mission m;
   m.source = source;
   if (const json* v = o.find("name")) m.name = r.string(*v, "/name", MissionLimits::max_name_bytes);
@@ -411,6 +607,11 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   }
   if (const json* v = o.find("grid")) m.grid = read_grid(r, *v);
   if (const json* v = o.find("uav")) m.uav = read_uav(r, *v);
+  std::optional<GeoFrame> frame;
+  if (const json* v = o.find("origin")) {
+    m.origin = read_origin(r, *v);
+    frame.emplace(*m.origin);  // the ranges above are GeoFrame's: it does not throw
+  }
 
   // Cells need the grid. The endpoints have no default: a plan to a default cell is never what a
   // user meant.
@@ -433,7 +634,7 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
     }
   }
   if (const json* v = o.find("power_stations"))
-    m.power_stations = read_cells(r, *v, "/power_stations", g);
+    m.power_stations = read_power_stations(r, *v, g, frame);
   for (std::size_t i = 0; i < m.power_stations.size(); ++i) {
     if (m.is_no_fly_cell(m.power_stations[i])) {
       r.fail(child("/power_stations", i), "expected a cell that is not a no-fly cell, got " +
@@ -445,7 +646,9 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   if (const json* v = o.find("obstacles")) m.obstacles = read_obstacles(r, *v);
   if (const json* v = o.find("octomap")) m.octomap_path = read_octomap(r, *v, source);
   if (const json* v = o.find("radio")) m.radio = read_radio(r, *v);
-  if (const json* v = o.find("base_stations")) m.base_stations = read_base_stations(r, *v);
+  if (const json* v = o.find("base_stations"))
+    m.base_stations = read_base_stations(r, *v, g, frame);
+  if (const json* v = o.find("station_files")) read_station_files(r, *v, source, frame, m);
   if (const json* v = o.find("coarse")) m.coarse = read_coarse(r, *v);
   if (const json* v = o.find("fine")) m.fine = read_fine(r, *v);
   return m;

@@ -27,7 +27,9 @@ struct MissionLimits {
       1'000'000'000;  ///< rows·cols·fine.rows·fine.cols·levels
   static constexpr std::size_t max_zones = 10'000;
   static constexpr std::size_t max_obstacles = 100'000;
-  static constexpr std::size_t max_base_stations = 1'000;
+  static constexpr std::size_t max_base_stations = 1'000;  ///< listed in base_stations
+  static constexpr std::size_t max_station_files = 100;
+  static constexpr std::size_t max_station_file_towers = 10'000;  ///< kept from all files
   static constexpr std::size_t max_name_bytes = 200;
   static constexpr std::uintmax_t max_file_bytes = 16u * 1024u * 1024u;  ///< bounds parse memory
   static constexpr int max_json_depth = 32;  ///< nesting of arrays/objects in the document

@@ -54,16 +54,7 @@ struct StationFileFilter {
   std::function<bool(const Eigen::Vector2d& position_m)> inside;
 };
 
-/// Row counts for `validate`'s summary. rows = kept + other_radio + outside + duplicate.
-struct StationFileCounts {
-  std::size_t rows{0};  ///< data rows (the header and empty lines not counted)
-  std::size_t kept{0};
-  std::size_t other_radio{0};
-  std::size_t outside{0};
-  std::size_t duplicate{0};
-  bool header{false};  ///< the file started with the header row
-  friend bool operator==(const StationFileCounts&, const StationFileCounts&) = default;
-};
+/// Row counts (StationFileCounts) are in mission.hpp: the Mission value keeps them.
 
 /// The towers kept, in file order, and the counts.
 struct StationFileResult {

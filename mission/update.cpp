@@ -34,6 +34,11 @@ Mission read_as_mission(const Mission& m, const std::string& mission_key,
                    {"altitudes_m", m.grid.altitudes_m}}}};
   doc["start"] = {m.start.row, m.start.col};
   doc["destination"] = {m.destination.row, m.destination.col};
+  // Stations placed by latitude/longitude need the mission's origin.
+  if (m.origin) {
+    doc["origin"] = {
+        {"lat_deg", m.origin->lat_deg}, {"lon_deg", m.origin->lon_deg}, {"alt_m", m.origin->alt_m}};
+  }
   doc[mission_key] = list;
   try {
     return parse_mission(doc.dump(), source);

@@ -19,3 +19,5 @@ if(UAVPLAN_MPI)
   set_tests_properties(SweepCli.MpiMatchesSingleProcess
                        PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 120)
 endif()
+uavplan_add_test(test_app_geo SOURCES geo_cli_test.cpp
+  LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)
