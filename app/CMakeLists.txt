@@ -11,12 +11,13 @@ add_library(uavplan_app_cli
   cmd_merge.cpp
   sweep_run.cpp
   sweep_parts.cpp
-  sha256.cpp)
+  sha256.cpp
+  cmd_export.cpp)
 add_library(uavplan::app_cli ALIAS uavplan_app_cli)
 target_include_directories(uavplan_app_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavplan_app_cli
   PUBLIC uavplan::util uavplan::mission uavplan::channel uavplan::geometry
-  PRIVATE uavplan::planner uavplan::plan uavplan::render uavplan::coarse uavplan::libcsv
+  PRIVATE uavplan::planner uavplan::plan uavplan::export uavplan::render uavplan::coarse uavplan::libcsv
           CLI11::CLI11 uavplan::warnings)
 
 # `sweep --mpi`: the MPI code is one file, built only with UAVPLAN_MPI (the other one says so).

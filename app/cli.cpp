@@ -15,6 +15,7 @@
 
 #include "app/commands.hpp"
 #include "app/errors.hpp"
+#include "app/export_command.hpp"
 #include "app/plan_commands.hpp"
 #include "mission/mission.hpp"
 
@@ -152,6 +153,17 @@ CLI::App* add_merge(CLI::App& app, MergeCliOptions& o) {
   return sub;
 }
 
+CLI::App* add_export(CLI::App& app, ExportCliOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "export", "Export a plan of a geo-referenced mission: QGroundControl legs or GeoJSON");
+  sub->add_option("MISSION", o.mission, "mission JSON file with an origin")->required();
+  sub->add_option("PLAN", o.plan, "plan JSON file")->required();
+  sub->add_option("--format", o.format, "qgc (DIR/leg-NN.plan) | geojson (DIR/plan.geojson)")
+      ->required();
+  sub->add_option("-o,--output", o.output_dir, "output folder")->required();
+  return sub;
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -175,6 +187,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CLI::App* radio_cmd = add_radio(app, radio);
   MergeCliOptions merge;
   CLI::App* merge_cmd = add_merge(app, merge);
+  ExportCliOptions export_options;
+  CLI::App* export_cmd = add_export(app, export_options);
 
   // CLI11 reports an unknown first word as "A subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -212,6 +226,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (sweep_cmd->parsed()) return cmd_sweep(sweep, out, err);
     if (radio_cmd->parsed()) return cmd_radio(radio, out, err);
     if (merge_cmd->parsed()) return cmd_merge(merge, out, err);
+    if (export_cmd->parsed()) return cmd_export(export_options, out, err);
   } catch (...) {
     return report_current_exception(err);
   }

@@ -1,6 +1,8 @@
 #include "export/detail/common.hpp"
 
 #include <algorithm>
+#include <string_view>
+#include <vector>
 
 #include "export/export.hpp"
 #include "util/atomic_write.hpp"
@@ -62,8 +64,34 @@ std::vector<LegSpan> battery_legs(const plan::Plan& plan) {
   return legs;
 }
 
+namespace {
+
+/// True for the names export_qgc gives legs: "leg-" + two or more digits + ".plan".
+bool is_leg_file_name(const std::string& name) {
+  constexpr std::string_view prefix = "leg-", suffix = ".plan";
+  if (name.size() < prefix.size() + 2 + suffix.size() || !name.starts_with(prefix) ||
+      !name.ends_with(suffix))
+    return false;
+  const std::string_view digits(name.data() + prefix.size(),
+                                name.size() - prefix.size() - suffix.size());
+  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
 void write_qgc(const QgcExport& legs, const std::filesystem::path& dir) {
   for (const QgcLeg& leg : legs.legs) util::write_file_atomic(dir / leg.file_name, leg.text);
+  // An earlier export with more legs left leg files this one does not overwrite: remove them,
+  // or an operator loading the folder's legs in order would fly an old leg after the new ones.
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (!is_leg_file_name(name) || !entry.is_regular_file()) continue;
+    const bool ours = std::any_of(legs.legs.begin(), legs.legs.end(),
+                                  [&](const QgcLeg& leg) { return leg.file_name == name; });
+    if (!ours) stale.push_back(entry.path());
+  }
+  for (const auto& path : stale) std::filesystem::remove(path);
 }
 
 void write_geojson(const std::string& text, const std::filesystem::path& dir) {

@@ -80,8 +80,10 @@ std::string export_geojson(const mission::Mission& mission, const plan::Plan& pl
                            const ExportOptions& options);
 
 /// Writes every leg to dir/file_name atomically (temp file, fsync, rename); the folder must
-/// exist. Throws std::system_error naming the path. Legs left in dir by an earlier, longer export
-/// are not removed.
+/// exist. Then removes every other regular file in dir named like a leg (`leg-` two or more
+/// digits `.plan`): the legs of an earlier, longer export, which an operator would otherwise
+/// load as a continuation. Throws std::system_error (or std::filesystem::filesystem_error)
+/// naming the path.
 void write_qgc(const QgcExport& legs, const std::filesystem::path& dir);
 
 /// Writes the GeoJSON text to dir/plan.geojson atomically.

@@ -1,6 +1,7 @@
-// The geo-referenced mission through the command line (SPEC "Geo-referencing, station files"):
-// `validate` prints the origin and one summary line per station file, and geo errors are exit 2
-// with the file and the pointer (or FILE:LINE: COLUMN for a tower file).
+// The geo-referenced mission through the command line (SPEC "Geo-referencing, station files",
+// "Export"): `validate` prints the origin and one summary line per station file, geo errors are
+// exit 2 with the file and the pointer (or FILE:LINE: COLUMN for a tower file), and `export`
+// writes GeoJSON or refuses what cannot be flown.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -112,6 +113,119 @@ TEST(GeoCli, AMalformedTowerRowIsExitTwoWithFileLineAndColumn) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, (g.dir.path() / "towers.csv").string() +
                        ":302: lat: expected a number in [-90, 90], got \"forty-eight\"\n");
+}
+
+// ---------------------------------------------------------------------------------------------
+// export
+
+/// A 3 × 5 mission of 400 m cells that the exact planners solve in a fraction of a second: from
+/// [1, 0] over the power station placed by latitude/longitude in [1, 2] to [1, 4] (3 macro moves
+/// a charge), one ground station by latitude/longitude.
+json small_geo_mission() {
+  return json::parse(R"({
+  "name": "geo-small",
+  "grid": { "rows": 3, "cols": 5, "cell_m": 400,
+            "fine": { "rows": 10, "cols": 10, "altitudes_m": [40, 60] } },
+  "uav": { "endurance_s": 100 },
+  "origin": { "lat_deg": 48.1, "lon_deg": 11.45, "alt_m": 520 },
+  "start": [1, 0],
+  "destination": [1, 4],
+  "power_stations": [{ "lat_deg": 48.1054, "lon_deg": 11.4634 }],
+  "no_fly_cells": [[0, 2]],
+  "no_fly_zones": [ { "center_m": [1000, 1000], "radius_m": 80, "top_m": 100 } ],
+  "base_stations": [ { "id": "g1", "lat_deg": 48.1054, "lon_deg": 11.4630, "height_m": 25 } ],
+  "coarse": { "method": "exact" },
+  "fine": { "method": "exact" }
+})");
+}
+
+/// Writes the mission, plans it through the CLI and returns the plan's path.
+std::string plan_of(const TempDir& dir, const json& mission, const std::string& name) {
+  const std::string m = dir.write(name + ".json", mission.dump(2)).string();
+  const std::string p = (dir.path() / (name + "-plan.json")).string();
+  const CliResult r = run({"plan", m, "-o", p, "-q"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  return p;
+}
+
+json read_json(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return json::parse(in);
+}
+
+TEST(GeoCli, ExportGeoJsonWritesTheTrajectoryInWgs84) {
+  TempDir dir;
+  const json mission = small_geo_mission();
+  const std::string m = dir.write("geo.json", mission.dump(2)).string();
+  const std::string p = plan_of(dir, mission, "geo");
+  const auto out = dir.path() / "out";
+  const CliResult r = run({"export", m, p, "--format", "geojson", "-o", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "uavplan: wrote " + (out / "plan.geojson").string() + "\n");
+  const json g = read_json(out / "plan.geojson");
+  const json plan = read_json(p);
+  EXPECT_EQ(g["type"], "FeatureCollection");
+  const json* line = nullptr;
+  for (const json& f : g["features"])
+    if (f["properties"]["kind"] == "trajectory") line = &f;
+  ASSERT_NE(line, nullptr);
+  const json& coords = (*line)["geometry"]["coordinates"];
+  ASSERT_EQ(coords.size(), plan["trajectory"].size());
+  // The take-off pad (fine cell (5, 5) of [1, 0]: x = 220 m, y = 580 m) at 0.01° ≈ 744.87 m of
+  // longitude and 0.01° ≈ 1112.01 m of latitude per metre there (tests/mission/geo_mission_test).
+  EXPECT_NEAR(coords[0][0].get<double>(), 11.45 + 0.01 * 220.0 / 744.87, 1e-6);
+  EXPECT_NEAR(coords[0][1].get<double>(), 48.1 + 0.01 * 580.0 / 1112.01, 1e-6);
+  EXPECT_DOUBLE_EQ(coords[0][2].get<double>(), 520.0);  // on the ground: the origin's height
+}
+
+TEST(GeoCli, ExportRefusesWhatCannotBeFlown) {
+  TempDir dir;
+  const json mission = small_geo_mission();
+  const std::string m = dir.write("geo.json", mission.dump(2)).string();
+  const std::string p = plan_of(dir, mission, "geo");
+  const auto out = dir.path() / "out";
+  // QGroundControl legs need a plan that lands to recharge; this planner recharges in the air.
+  CliResult r = run({"export", m, p, "--format", "qgc", "-o", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind(m + ": /uav/land_to_recharge: expected true for QGroundControl legs", 0),
+            0u)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));  // nothing written
+
+  // A mission without origin.
+  json metric = mission;
+  metric.erase("origin");
+  metric["power_stations"] = {{1, 2}};
+  metric["base_stations"] = {{{"id", "g1"}, {"position_m", {980, 600, 25}}}};
+  const std::string mm = dir.write("metric.json", metric.dump(2)).string();
+  const std::string mp = plan_of(dir, metric, "metric");
+  for (const char* format : {"geojson", "qgc"}) {
+    r = run({"export", mm, mp, "--format", format, "-o", out.string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.rfind(mm + ": /origin: expected an origin", 0), 0u) << r.err;
+  }
+  // A plan of another mission.
+  json renamed = mission;
+  renamed["name"] = "other";
+  const std::string rm = dir.write("other.json", renamed.dump(2)).string();
+  r = run({"export", rm, p, "--format", "geojson", "-o", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, p + ": /mission: expected a plan of mission \"other\", got \"geo-small\"\n");
+  // A plan that breaks the mission: a no-fly zone added under the route fails verify (exit 1).
+  json zoned = mission;
+  zoned["no_fly_zones"].push_back({{"center_m", {600, 580}}, {"radius_m", 60}, {"top_m", 500}});
+  const std::string zm = dir.write("zoned.json", zoned.dump(2)).string();
+  r = run({"export", zm, p, "--format", "geojson", "-o", out.string()});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("fails verify against its mission; nothing written"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Formats.
+  r = run({"export", m, p, "--format", "kml", "-o", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "--format: expected qgc or geojson, got \"kml\"\n");
+  r = run({"export", m, p, "-o", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--format is required"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -293,6 +293,33 @@ TEST(Export, OutputIsDeterministicAndWrittenAtomically) {
   EXPECT_THROW(write_qgc(a, dir.path() / "no-such-folder"), std::system_error);
 }
 
+TEST(Export, WriteQgcRemovesStaleLegsOfALongerExport) {
+  const auto m = export_mission();
+  const QgcExport three = export_qgc(m, export_plan(m), export_options());
+  ASSERT_EQ(three.legs.size(), 3u);
+  const testing::TempDir dir;
+  write_qgc(three, dir.path());
+  // Files that only look like legs, and a folder named like one, stay.
+  dir.write("leg-1.plan", "x");
+  dir.write("leg-01.plan.bak", "x");
+  dir.write("notes.txt", "x");
+  dir.write("leg-09.plan/inside", "x");
+  QgcExport one = three;
+  one.legs.resize(1);
+  one.legs[0].text = "{}\n";
+  write_qgc(one, dir.path());
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_THAT(names, ::testing::ElementsAre("leg-01.plan", "leg-01.plan.bak", "leg-09.plan",
+                                            "leg-1.plan", "notes.txt"));
+  std::ifstream in(dir.path() / "leg-01.plan", std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "{}\n");
+}
+
 /// The number of decimals of the number at text[i] (i moves past it); -1 when there is none.
 int decimals_at(const std::string& text, std::size_t& i) {
   const auto digit = [&](std::size_t k) {

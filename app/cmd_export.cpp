@@ -1,0 +1,64 @@
+// `uavplan export`: the export layer (export/export.hpp) on a mission and its plan, after the
+// independent check of `verify`, so that no file reaches an autopilot from a plan that breaks
+// the mission's models.
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/export_command.hpp"
+#include "export/export.hpp"
+#include "mission/mission_io.hpp"
+#include "plan/plan_io.hpp"
+#include "plan/verify.hpp"
+
+namespace uavplan::app {
+
+int cmd_export(const ExportCliOptions& o, std::ostream& /*out*/, std::ostream& err) {
+  if (o.format != "qgc" && o.format != "geojson") {
+    throw mission::InputError("--format", "",
+                              "expected qgc or geojson, got \"" + o.format + "\"" +
+                                  (o.format == "octomap" ? " (not implemented yet)" : ""));
+  }
+  const mission::Mission m = mission::read_mission(o.mission);
+  const plan::Plan p = plan::read_plan(o.plan);
+  if (p.mission != m.name) {
+    throw mission::InputError(
+        o.plan.string(), "/mission",
+        "expected a plan of mission \"" + m.name + "\", got \"" + p.mission + "\"");
+  }
+  exporter::ExportOptions eo;
+  eo.origin = m.origin;
+  // The planner cannot land to recharge yet (SPEC /uav/land_to_recharge): the mission reader
+  // does not accept the field, so a qgc export is refused by the export layer, naming it.
+  eo.land_to_recharge = false;
+  eo.plan_file = o.plan;
+
+  // Build everything in memory first: a refusal leaves DIR untouched.
+  exporter::QgcExport legs;
+  std::string geojson;
+  if (o.format == "qgc") {
+    legs = exporter::export_qgc(m, p, eo);
+  } else {
+    geojson = exporter::export_geojson(m, p, eo);
+  }
+  const plan::VerifyReport rep = plan::verify_plan(m, p, {});
+  if (!rep.ok()) {
+    err << plan::format_report(rep);
+    err << "uavplan: export refused: " << o.plan.string()
+        << " fails verify against its mission; nothing written\n";
+    return kExitInfeasible;
+  }
+
+  std::filesystem::create_directories(o.output_dir);
+  if (o.format == "qgc") {
+    exporter::write_qgc(legs, o.output_dir);
+    for (const auto& n : legs.notes) err << "uavplan: note: " << n << '\n';
+    for (const auto& leg : legs.legs)
+      err << "uavplan: wrote " << (o.output_dir / leg.file_name).string() << '\n';
+  } else {
+    exporter::write_geojson(geojson, o.output_dir);
+    err << "uavplan: wrote " << (o.output_dir / "plan.geojson").string() << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace uavplan::app
