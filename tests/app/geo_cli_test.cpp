@@ -228,4 +228,49 @@ TEST(GeoCli, ExportRefusesWhatCannotBeFlown) {
   EXPECT_NE(r.err.find("--format is required"), std::string::npos) << r.err;
 }
 
+// ---------------------------------------------------------------------------------------------
+// data/geo-example.json: the README's "Real maps" workflow
+
+TEST(GeoExample, ValidatesPlansVerifiesAndExports) {
+  const std::string mission = UAVPLAN_SOURCE_DIR "/data/geo-example.json";
+  TempDir dir;
+  CliResult r = run({"validate", mission});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has_line(r.out, "stations    " UAVPLAN_SOURCE_DIR
+                              "/data/towers-example.csv: 300 rows: 10 kept inside the area, 290 "
+                              "skipped: other radio 120, outside 150, duplicate 20"))
+      << r.out;
+  EXPECT_NE(r.out.find("24 power stations (start included)"), std::string::npos) << r.out;
+
+  const std::string plan = (dir.path() / "plan.json").string();
+  r = run({"plan", mission, "-o", plan, "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run({"verify", mission, plan});
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("verify: OK", 0), 0u) << r.out;
+
+  const auto out = dir.path() / "export";
+  r = run({"export", mission, plan, "--format", "geojson", "-o", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json g = read_json(out / "plan.geojson");
+  const json p = read_json(plan);
+  std::size_t events = 0, cells = 0, stations = 0;
+  for (const json& f : g["features"]) {
+    const std::string kind = f["properties"]["kind"];
+    if (kind == "trajectory") {
+      EXPECT_EQ(f["geometry"]["coordinates"].size(), p["trajectory"].size());
+    }
+    events += kind == "event";
+    cells += kind == "no_fly_cell";
+    stations += kind == "base_station";
+  }
+  EXPECT_EQ(events, p["summary"]["recharges"].get<std::size_t>() + 2);  // take-off, land
+  EXPECT_EQ(cells, 30u);
+  EXPECT_EQ(stations, 12u);
+  // QGroundControl legs need landing recharges, which the planner does not make yet.
+  r = run({"export", mission, plan, "--format", "qgc", "-o", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(": /uav/land_to_recharge: "), std::string::npos) << r.err;
+}
+
 }  // namespace
