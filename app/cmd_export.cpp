@@ -27,9 +27,9 @@ int cmd_export(const ExportCliOptions& o, std::ostream& /*out*/, std::ostream& e
   }
   exporter::ExportOptions eo;
   eo.origin = m.origin;
-  // The planner cannot land to recharge yet (SPEC /uav/land_to_recharge): the mission reader
-  // does not accept the field, so a qgc export is refused by the export layer, naming it.
-  eo.land_to_recharge = false;
+  // QGroundControl legs take off and land (PX4 disarms on landing): the export layer refuses a
+  // mission that does not recharge on the ground, naming /uav/land_to_recharge.
+  eo.land_to_recharge = m.uav.land_to_recharge;
   eo.plan_file = o.plan;
 
   // Build everything in memory first: a refusal leaves DIR untouched.

@@ -116,7 +116,7 @@ geometry::GridSpec read_grid(const Reader& r, const json& j) {
 UavParams read_uav(const Reader& r, const json& j) {
   const Obj o(r, j, "/uav",
               {"speed_mps", "endurance_s", "min_battery", "climb_s_per_m", "safety_radius_m",
-               "recharge_s", "energy_model", "rotary_wing"});
+               "recharge_s", "energy_model", "rotary_wing", "land_to_recharge"});
   UavParams u;
   if (const json* v = o.find("energy_model")) {
     const std::string name = v->is_string() ? v->get<std::string>() : std::string();
@@ -162,6 +162,8 @@ UavParams read_uav(const Reader& r, const json& j) {
   opt("climb_s_per_m", u.climb_s_per_m, {0.0, 1000.0, false, false, "s/m"});
   opt("safety_radius_m", u.safety_radius_m, {0.0, 1000.0, false, false, "m"});
   opt("recharge_s", u.recharge_s, {0.0, 1e7, false, false, "s"});
+  if (const json* v = o.find("land_to_recharge"))
+    u.land_to_recharge = r.boolean(*v, o.at("land_to_recharge"));
   return u;
 }
 

@@ -72,6 +72,9 @@ struct UavParams {
   double recharge_s{0.0};          ///< paper: recharge time ignored
   EnergyModel energy_model{EnergyModel::linear};
   RotaryWingParams rotary_wing{};  ///< used when energy_model is rotary_wing
+  /// SPEC uav.land_to_recharge: every recharge on the ground at the pad (z = 0), reached by a
+  /// descent from the first altitude and left by a climb to it, both paid by the energy model.
+  bool land_to_recharge{false};
 };
 
 /// Tolerance on battery comparisons, in full batteries: energies are sums of floating point

@@ -53,6 +53,8 @@ const char* to_string(ViolationKind k) {
       return "coverage";
     case ViolationKind::recharge_off_pad:
       return "recharge_off_pad";
+    case ViolationKind::recharge_in_air:
+      return "recharge_in_air";
     case ViolationKind::battery_mismatch:
       return "battery_mismatch";
     case ViolationKind::battery_below_min:

@@ -52,6 +52,7 @@ enum class ViolationKind {
   octomap_clearance,   ///< closer than safety_radius_m to an occupied OctoMap voxel
   coverage,            ///< best-server SNR (or SINR) below the mission's threshold
   recharge_off_pad,    ///< recharge event not over a power-station pad
+  recharge_in_air,     ///< uav.land_to_recharge set, and a recharge waypoint is not at z = 0
   battery_mismatch,    ///< waypoint battery differs from the energy model's
   battery_below_min,   ///< battery below min_battery
   time_mismatch,       ///< waypoint t_s differs from length/speed + recharge_s

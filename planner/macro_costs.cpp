@@ -52,8 +52,11 @@ void mark_unusable_cells(const FineWorld& fw, const mission::Mission& m, coarse:
     }
     if (map.is_power_station(cc) && c != m.start && fw.fields[i].pad_free.empty()) {
       map.set_kind(cc, coarse::CellKind::regular);
-      notes.push_back("power station " + geometry::to_string(c) +
-                      " is unusable: every voxel over its pad is no-fly");
+      notes.push_back("power station " + geometry::to_string(c) + " is unusable: " +
+                      (m.uav.land_to_recharge
+                           ? "no landing to recharge is possible on its pad (blocked or "
+                             "uncovered from the first altitude to the ground)"
+                           : "every voxel over its pad is no-fly"));
     }
   }
   if (uncovered_count > 0) {
@@ -138,7 +141,10 @@ CellFields compute_fields(const fine::FineVoxelMap& map, const mission::Mission&
   CellFields cf;
   cf.hub = hub_voxels(map);
   for (const Voxel& v : fine::pad_column(map.grid)) {
-    if (map.free(v)) cf.pad_free.push_back(v);
+    // Landing to recharge (SPEC uav.land_to_recharge): only the first level over a pad whose
+    // ground segment is free, the voxel the UAV descends from and climbs back to.
+    const bool landing_ok = v.level == 0 && map.ground_link({v.row, v.col});
+    if (map.free(v) && (!m.uav.land_to_recharge || landing_ok)) cf.pad_free.push_back(v);
   }
   const GridSpec& g = map.grid;
   if (air_entry) {

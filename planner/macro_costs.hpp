@@ -65,7 +65,9 @@ FaceField on_faces(const fine::EnergyField& f, const geometry::GridSpec& g);
 /// What the fine level knows about one macro cell.
 struct CellFields {
   std::vector<geometry::Voxel> hub;
-  std::vector<geometry::Voxel> pad_free;  ///< free pad-column voxels (where a recharge can happen)
+  /// Free pad-column voxels (where a recharge can happen); with uav.land_to_recharge only those
+  /// of the first level with a free ground segment (where the UAV lands from and climbs back to).
+  std::vector<geometry::Voxel> pad_free;
   FaceField from_hub;     ///< start cell: from the take-off; mid-air cell: from the entry voxel
   FaceField to_hub;       ///< destination: to the landing instead
   bool takeoff_ok{true};  ///< start only: some pad's ground link is free

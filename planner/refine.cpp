@@ -90,6 +90,7 @@ void RouteRefiner::forward_pass(const RouteCells& route, const Targets& t, Refin
       q.takeoff = true;
     }
     std::uint64_t part = 0;
+    std::optional<Eigen::Vector3d> ground;  // the pad's ground point after a landing recharge
     if (route.recharge[i]) {
       q.goal = t.pads[i];
       const fine::FinePath to_pad = solve(map, q, i, part++);
@@ -99,7 +100,16 @@ void RouteRefiner::forward_pass(const RouteCells& route, const Targets& t, Refin
         out.reason = "cannot reach the pad of " + geometry::to_string(cells[i]);
         return;
       }
-      out.pieces.push_back({cells[i], static_cast<int>(i), to_pad.waypoints_W, true});
+      std::vector<Eigen::Vector3d> points = to_pad.waypoints_W;
+      if (uav_.land_to_recharge) {
+        // Down to the ground below the pad voxel (t.pads holds only first-level voxels with a
+        // free ground segment), recharge there, and climb back to the same voxel: the vertical
+        // segments are paid by the energy model when the pieces are stitched.
+        ground = geometry::voxel_center_W(fw_.grid, cells[i], to_pad.voxels.back());
+        ground->z() = 0.0;
+        points.push_back(*ground);
+      }
+      out.pieces.push_back({cells[i], static_cast<int>(i), std::move(points), true});
       q = fine::FineQuery{};
       q.start = {to_pad.voxels.back()};
     }
@@ -123,7 +133,10 @@ void RouteRefiner::forward_pass(const RouteCells& route, const Targets& t, Refin
       }
       return;
     }
-    out.pieces.push_back({cells[i], static_cast<int>(i), path.waypoints_W, false});
+    std::vector<Eigen::Vector3d> points;
+    if (ground) points.push_back(*ground);
+    points.insert(points.end(), path.waypoints_W.begin(), path.waypoints_W.end());
+    out.pieces.push_back({cells[i], static_cast<int>(i), std::move(points), false});
     if (i < k) {
       entry = fine::across(fw_.grid, path.voxels.back(), move_between(cells[i], cells[i + 1]));
     }

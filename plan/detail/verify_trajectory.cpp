@@ -152,6 +152,14 @@ Verifier::Recomputed Verifier::recompute_battery_and_time() {
             "recharge at " + point_text(w[i].position_m) + " is not over a power-station pad",
             rc.t_s[i]);
       }
+      // SPEC uav.land_to_recharge: on the ground at the pad. Plans store the ground as an exact
+      // 0; the tolerance only absorbs a text round trip.
+      if (uav.land_to_recharge && std::abs(w[i].position_m.z()) > 1e-9) {
+        add_at_waypoint(i, ViolationKind::recharge_in_air,
+                        "recharge at " + point_text(w[i].position_m) +
+                            " is in the air, but uav.land_to_recharge requires z = 0",
+                        rc.t_s[i]);
+      }
       // Applied anyway, so that one misplaced recharge is one violation, not a cascade.
       rc.leave_battery[i] = 1.0;
       rc.leave_t_s[i] += uav.recharge_s;

@@ -1,4 +1,4 @@
-uavplan_add_test(test_planner SOURCES planner_test.cpp
+uavplan_add_test(test_planner SOURCES planner_test.cpp land_recharge_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission)
 # The stages on their own: macro costs against the exact fine solver, conversions, stitching.
 uavplan_add_test(test_planner_stages SOURCES macro_costs_test.cpp stages_test.cpp
