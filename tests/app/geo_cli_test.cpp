@@ -4,10 +4,12 @@
 // writes GeoJSON or refuses what cannot be flown.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/app/cli_support.hpp"
 #include "tests/mission/test_support.hpp"
@@ -178,13 +180,48 @@ TEST(GeoCli, ExportGeoJsonWritesTheTrajectoryInWgs84) {
   EXPECT_DOUBLE_EQ(coords[0][2].get<double>(), 520.0);  // on the ground: the origin's height
 }
 
+TEST(GeoCli, ExportQgcWritesOneLegPerChargeAndRemovesStaleLegs) {
+  TempDir dir;
+  json mission = small_geo_mission();
+  mission["uav"]["land_to_recharge"] = true;
+  const std::string m = dir.write("geo.json", mission.dump(2)).string();
+  const std::string p = plan_of(dir, mission, "geo");
+  const json plan = read_json(p);
+  ASSERT_EQ(plan["summary"]["recharges"], 1);
+  const auto out = dir.path() / "out";
+  // An earlier export's legs 03 and 04 and an unrelated file.
+  dir.write("out/leg-03.plan", "old");
+  dir.write("out/leg-04.plan", "old");
+  dir.write("out/readme.txt", "mine");
+  const CliResult r = run({"export", m, p, "--format", "qgc", "-o", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "uavplan: wrote " + (out / "leg-01.plan").string() + "\nuavplan: wrote " +
+                       (out / "leg-02.plan").string() + "\n");
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(out))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"leg-01.plan", "leg-02.plan", "readme.txt"}));
+  // Leg 2 takes off at the recharge pad: its home is the recharge waypoint.
+  const json leg2 = read_json(out / "leg-02.plan");
+  const json& home = leg2["mission"]["plannedHomePosition"];
+  std::size_t rc = 0;
+  while (plan["trajectory"][rc].value("event", "") != "recharge") ++rc;
+  const json& pad = plan["trajectory"][rc]["position_m"];
+  EXPECT_EQ(pad[2].get<double>(), 0.0);
+  // To first order (0.01° per 744.87 m east, 1112.01 m north at the origin's latitude; the
+  // parallel's length changes by 1e-4 over the 600 m north, hence 3e-6° ≈ 0.2 m).
+  EXPECT_NEAR(home[1].get<double>(), 11.45 + 0.01 * pad[0].get<double>() / 744.87, 3e-6);
+  EXPECT_NEAR(home[0].get<double>(), 48.1 + 0.01 * pad[1].get<double>() / 1112.01, 3e-6);
+}
+
 TEST(GeoCli, ExportRefusesWhatCannotBeFlown) {
   TempDir dir;
   const json mission = small_geo_mission();
   const std::string m = dir.write("geo.json", mission.dump(2)).string();
   const std::string p = plan_of(dir, mission, "geo");
   const auto out = dir.path() / "out";
-  // QGroundControl legs need a plan that lands to recharge; this planner recharges in the air.
+  // QGroundControl legs need a mission that lands to recharge; this one recharges in the air.
   CliResult r = run({"export", m, p, "--format", "qgc", "-o", out.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind(m + ": /uav/land_to_recharge: expected true for QGroundControl legs", 0),
@@ -267,10 +304,27 @@ TEST(GeoExample, ValidatesPlansVerifiesAndExports) {
   EXPECT_EQ(events, p["summary"]["recharges"].get<std::size_t>() + 2);  // take-off, land
   EXPECT_EQ(cells, 30u);
   EXPECT_EQ(stations, 12u);
-  // QGroundControl legs need landing recharges, which the planner does not make yet.
+
+  // QGroundControl: the mission lands to recharge, so every recharge is a leg's end.
+  for (const json& wp : p["trajectory"]) {
+    if (wp.value("event", "") == "recharge") {
+      EXPECT_EQ(wp["position_m"][2].get<double>(), 0.0);
+    }
+  }
+  const std::size_t legs = p["summary"]["recharges"].get<std::size_t>() + 1;
   r = run({"export", mission, plan, "--format", "qgc", "-o", out.string()});
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(": /uav/land_to_recharge: "), std::string::npos) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (std::size_t k = 1; k <= legs + 1; ++k) {
+    const auto leg = out / ("leg-0" + std::to_string(k) + ".plan");
+    ASSERT_EQ(std::filesystem::exists(leg), k <= legs) << leg;
+    if (k > legs) break;
+    const json q = read_json(leg);
+    EXPECT_EQ(q["fileType"], "Plan");
+    const json& items = q["mission"]["items"];
+    ASSERT_GE(items.size(), 4u);
+    EXPECT_EQ(items.front()["command"], 22);  // NAV_TAKEOFF
+    EXPECT_EQ(items.back()["command"], 21);   // NAV_LAND
+  }
 }
 
 }  // namespace
