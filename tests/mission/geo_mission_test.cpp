@@ -12,6 +12,7 @@
 
 #include "mission/mission_io.hpp"
 #include "mission/station_file.hpp"
+#include "mission/update.hpp"
 #include "tests/mission/test_support.hpp"
 
 namespace {
@@ -179,6 +180,31 @@ TEST(GeoMission, GeoFieldErrorsHavePointers) {
   doc = geo_mission();
   doc["power_stations"] = {{{"lat_deg", 48.11}, {"lon", 11.46}}};
   EXPECT_EQ(error_of(doc), "/power_stations/0/lon: unknown field; did you mean \"lon_deg\"?");
+}
+
+TEST(GeoMission, MapUpdatesPlaceStationsByLatitudeLongitudeWithTheMissionsOrigin) {
+  const Mission m = parse(geo_mission());
+  const auto u = uavplan::mission::parse_update(
+      R"({ "add_base_stations": [ { "id": "n", "lat_deg": 48.11, "lon_deg": 11.45,
+                                    "height_m": 25 } ] })",
+      "u.json", m);
+  const Mission n = uavplan::mission::apply_update(m, u);
+  ASSERT_EQ(n.base_stations.size(), 1u);
+  EXPECT_NEAR(n.base_stations[0].position_m.y(), 1112.014, 0.001);  // as in the test above
+  EXPECT_EQ(n.origin, m.origin);
+  // Without an origin the error names the update's field.
+  json metric = geo_mission();
+  metric.erase("origin");
+  try {
+    uavplan::mission::parse_update(
+        R"({ "add_base_stations": [ { "id": "n", "lat_deg": 48.11, "lon_deg": 11.45,
+                                      "height_m": 25 } ] })",
+        "u.json", parse(metric));
+    FAIL() << "parsed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "u.json");
+    EXPECT_EQ(e.pointer(), "/add_base_stations/0/lat_deg");
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
