@@ -1,11 +1,12 @@
 uavplan_add_test(test_app_validate
-  SOURCES validate_errors_test.cpp validate_summary_test.cpp
+  SOURCES validate_errors_test.cpp validate_summary_test.cpp lsan_suppressions.cpp
   LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)
-uavplan_add_test(test_app_plan SOURCES plan_cli_test.cpp
+uavplan_add_test(test_app_plan SOURCES plan_cli_test.cpp lsan_suppressions.cpp
   LIBS uavplan::app_cli uavplan::mission uavplan::plan nlohmann_json::nlohmann_json)
-uavplan_add_test(test_app_radio SOURCES radio_cli_test.cpp
+uavplan_add_test(test_app_radio SOURCES radio_cli_test.cpp lsan_suppressions.cpp
   LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)
-uavplan_add_test(test_app_sweep SOURCES sweep_cli_test.cpp LIBS uavplan::app_cli)
+uavplan_add_test(test_app_sweep SOURCES sweep_cli_test.cpp lsan_suppressions.cpp
+  LIBS uavplan::app_cli)
 target_compile_definitions(test_app_sweep PRIVATE UAVPLAN_MPI_BUILT=$<BOOL:${UAVPLAN_MPI}>)
 
 # `mpirun -np 2 uavplan sweep --mpi` writes the single process's sweep.csv, byte for byte, and
@@ -19,5 +20,5 @@ if(UAVPLAN_MPI)
   set_tests_properties(SweepCli.MpiMatchesSingleProcess
                        PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 120)
 endif()
-uavplan_add_test(test_app_geo SOURCES geo_cli_test.cpp
+uavplan_add_test(test_app_geo SOURCES geo_cli_test.cpp lsan_suppressions.cpp
   LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)

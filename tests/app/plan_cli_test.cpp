@@ -15,12 +15,6 @@
 #include "tests/mission/test_support.hpp"
 #include "tests/planner/planner_fixtures.hpp"
 
-// OSMesa and fontconfig keep process-lifetime caches that LeakSanitizer would report.
-extern "C" const char* __lsan_default_suppressions();
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfontconfig.so\nleak:libOSMesa.so\n";
-}
-
 namespace {
 
 namespace fs = std::filesystem;
