@@ -113,6 +113,12 @@ geometry::GridSpec read_grid(const Reader& r, const json& j) {
   return g;
 }
 
+/// field = o[key] when the object has it (a number in range); otherwise field keeps its default.
+void read_optional(const Reader& r, const Obj& o, const char* key, double& field,
+                   const Range& range) {
+  if (const json* v = o.find(key)) field = r.number(*v, o.at(key), range);
+}
+
 UavParams read_uav(const Reader& r, const json& j) {
   const Obj o(r, j, "/uav",
               {"speed_mps", "endurance_s", "min_battery", "climb_s_per_m", "safety_radius_m",
@@ -135,7 +141,7 @@ UavParams read_uav(const Reader& r, const json& j) {
                   "rotor_solidity", "rotor_disc_area_m2", "mass_kg", "battery_wh"});
     RotaryWingParams& w = u.rotary_wing;
     auto rw = [&](const char* key, double& field, const Range& range) {
-      if (const json* x = ro.find(key)) field = r.number(*x, ro.at(key), range);
+      read_optional(r, ro, key, field, range);
     };
     rw("blade_profile_power_w", w.blade_profile_power_w, {0.0, 1e6, false, false, "W"});
     rw("induced_power_w", w.induced_power_w, {0.0, 1e6, false, false, "W"});
@@ -154,7 +160,7 @@ UavParams read_uav(const Reader& r, const json& j) {
     }
   }
   auto opt = [&](const char* key, double& field, const Range& range) {
-    if (const json* v = o.find(key)) field = r.number(*v, o.at(key), range);
+    read_optional(r, o, key, field, range);
   };
   opt("speed_mps", u.speed_mps, {0.0, 1000.0, true, false, "m/s"});
   opt("endurance_s", u.endurance_s, {0.0, 1e7, true, false, "s"});
@@ -368,7 +374,7 @@ channel::RadioParams read_radio(const Reader& r, const json& j) {
     radio.model = *model;
   }
   auto opt = [&](const char* key, double& field, const Range& range) {
-    if (const json* v = o.find(key)) field = r.number(*v, o.at(key), range);
+    read_optional(r, o, key, field, range);
   };
   opt("carrier_hz", radio.carrier_hz, {1e6, 1e12, false, false, "Hz"});
   opt("bandwidth_hz", radio.bandwidth_hz, {0.0, 1e12, true, false, "Hz"});
