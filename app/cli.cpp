@@ -158,7 +158,8 @@ CLI::App* add_export(CLI::App& app, ExportCliOptions& o) {
       "export", "Export a plan of a geo-referenced mission: QGroundControl legs or GeoJSON");
   sub->add_option("MISSION", o.mission, "mission JSON file with an origin")->required();
   sub->add_option("PLAN", o.plan, "plan JSON file")->required();
-  sub->add_option("--format", o.format, "qgc (DIR/leg-NN.plan) | geojson (DIR/plan.geojson)")
+  sub->add_option("--format", o.format,
+                  "qgc (DIR/leg-NN.plan) | geojson (DIR/plan.geojson) | octomap (DIR/route.bt)")
       ->required();
   sub->add_option("-o,--output", o.output_dir, "output folder")->required();
   return sub;

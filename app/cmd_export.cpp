@@ -1,6 +1,7 @@
 // `uavplan export`: the export layer (export/export.hpp) on a mission and its plan, after the
 // independent check of `verify`, so that no file reaches an autopilot from a plan that breaks
 // the mission's models.
+#include <cstdio>
 #include <string>
 
 #include "app/commands.hpp"
@@ -13,10 +14,9 @@
 namespace uavplan::app {
 
 int cmd_export(const ExportCliOptions& o, std::ostream& /*out*/, std::ostream& err) {
-  if (o.format != "qgc" && o.format != "geojson") {
+  if (o.format != "qgc" && o.format != "geojson" && o.format != "octomap") {
     throw mission::InputError("--format", "",
-                              "expected qgc or geojson, got \"" + o.format + "\"" +
-                                  (o.format == "octomap" ? " (not implemented yet)" : ""));
+                              "expected qgc, geojson or octomap, got \"" + o.format + "\"");
   }
   const mission::Mission m = mission::read_mission(o.mission);
   const plan::Plan p = plan::read_plan(o.plan);
@@ -35,10 +35,13 @@ int cmd_export(const ExportCliOptions& o, std::ostream& /*out*/, std::ostream& e
   // Build everything in memory first: a refusal leaves DIR untouched.
   exporter::QgcExport legs;
   std::string geojson;
+  exporter::OctomapExport octomap;
   if (o.format == "qgc") {
     legs = exporter::export_qgc(m, p, eo);
-  } else {
+  } else if (o.format == "geojson") {
     geojson = exporter::export_geojson(m, p, eo);
+  } else {
+    octomap = exporter::export_octomap(m, p, eo);
   }
   const plan::VerifyReport rep = plan::verify_plan(m, p, {});
   if (!rep.ok()) {
@@ -54,9 +57,22 @@ int cmd_export(const ExportCliOptions& o, std::ostream& /*out*/, std::ostream& e
     for (const auto& n : legs.notes) err << "uavplan: note: " << n << '\n';
     for (const auto& leg : legs.legs)
       err << "uavplan: wrote " << (o.output_dir / leg.file_name).string() << '\n';
-  } else {
+  } else if (o.format == "geojson") {
     exporter::write_geojson(geojson, o.output_dir);
     err << "uavplan: wrote " << (o.output_dir / "plan.geojson").string() << '\n';
+  } else {
+    exporter::write_octomap(octomap, o.output_dir);
+    char res[64];
+    std::snprintf(res, sizeof res, "%g m", octomap.resolution_m);
+    char moved[64];
+    std::snprintf(moved, sizeof moved, "%g m", octomap.max_boundary_error_m);
+    err << "uavplan: wrote " << (o.output_dir / "route.bt").string() << ": " << octomap.cells.size()
+        << " route cells, " << octomap.occupied_voxels << " no-fly voxels occupied, "
+        << octomap.free_voxels << " free voxels free, " << octomap.leaves
+        << " leaves after pruning; resolution " << res
+        << (octomap.exact ? " (every voxel box exact)"
+                          : std::string(" (approximate: boundaries moved by up to ") + moved + ")")
+        << '\n';
   }
   return kExitOk;
 }

@@ -13,6 +13,10 @@
 //   points at the power-station pads.
 // - GeoJSON: the trajectory as a LineString of [lon, lat, height], its events as Points, no-fly
 //   cells and zones as closed counter-clockwise Polygons, base and power stations as Points.
+// - OctoMap (`route.bt`, no origin needed): the fine no-fly voxels of the route's macro cells as
+//   occupied leaves, their free voxels as free leaves, everything else unknown; a voxel is the
+//   box of its fine cell horizontally and of its altitude slab vertically (halfway to the next
+//   level), on a lattice that represents every box exactly when one exists (export_octomap).
 // Latitudes and longitudes carry 10 decimals (0.01 mm), heights 4.
 #pragma once
 
@@ -22,9 +26,15 @@
 #include <string>
 #include <vector>
 
+#include "geometry/grid.hpp"
+#include "geometry/shapes.hpp"
 #include "mission/geo.hpp"
 #include "mission/mission.hpp"
 #include "plan/plan.hpp"
+
+namespace octomap {
+class OcTree;
+}
 
 namespace uavplan::exporter {
 
@@ -88,5 +98,40 @@ void write_qgc(const QgcExport& legs, const std::filesystem::path& dir);
 
 /// Writes the GeoJSON text to dir/plan.geojson atomically.
 void write_geojson(const std::string& text, const std::filesystem::path& dir);
+
+/// The vertical bounds of the altitude slabs, bottom to top (altitudes + 1 values): halfway
+/// between consecutive levels, the outer slabs extended by their inner half-gap (one fine cell
+/// for a single level), clamped at the ground. Slab k holds level k.
+std::vector<double> altitude_slab_bounds_m(const geometry::GridSpec& grid);
+/// The box a voxel stands for in the OctoMap export (world frame).
+geometry::Box export_voxel_box_W(const geometry::GridSpec& grid, const geometry::MacroCell& cell,
+                                 const geometry::Voxel& v);
+
+/// The route's fine voxel maps as an OctoMap.
+struct OctomapExport {
+  std::string bytes;                       ///< the .bt file (OcTree::writeBinary)
+  std::vector<geometry::MacroCell> cells;  ///< the route's macro cells, in route order
+  double resolution_m{0.0};                ///< leaf size
+  bool exact{false};                       ///< every voxel box lies on the leaf lattice
+  double max_boundary_error_m{0.0};        ///< how far boxes moved to the lattice (0 if exact)
+  std::size_t occupied_voxels{0}, free_voxels{0}, leaves{0};
+};
+
+/// The fine voxel maps of the plan's route cells (built from the mission as the planner builds
+/// them: fine/voxel_map.hpp) as one OcTree: no-fly voxels occupied, free voxels free. The leaf
+/// size is the largest on whose planes every box boundary lies (the gcd, in whole millimetres,
+/// of the fine cell sizes and the slab bounds) when a voxel then needs at most 4096 leaves;
+/// otherwise a quarter of the thinnest voxel dimension with boundaries snapped to it (exact =
+/// false, max_boundary_error_m says by how much). Throws mission::InputError naming `/route`
+/// (plan file) for a plan without route, `--format` when the area exceeds OctoMap's key range.
+OctomapExport export_octomap(const mission::Mission& mission, const plan::Plan& plan,
+                             const ExportOptions& options);
+
+/// The bytes octomap::OcTree::writeBinary writes for `tree` (which it first turns max-likelihood
+/// and prunes, as writeBinary does), without the library's progress output.
+std::string octomap_binary_bytes(octomap::OcTree& tree);
+
+/// Writes the tree to dir/route.bt atomically.
+void write_octomap(const OctomapExport& octomap, const std::filesystem::path& dir);
 
 }  // namespace uavplan::exporter

@@ -6,6 +6,7 @@ add_library(uavplan_render
   battery_plot.cpp
   coverage_map.cpp
   render_all.cpp
+  leg_map.cpp
   mission3d.cpp
   detail/canvas.cpp
   detail/contour.cpp
@@ -18,4 +19,4 @@ target_include_directories(uavplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 # Never OpenGL::GL / libGL: glvnd would take every gl call and render black (DEPENDENCIES.md).
 target_link_libraries(uavplan_render
   PUBLIC uavplan::mission uavplan::plan uavplan::geometry uavplan::channel
-  PRIVATE uavplan::util PkgConfig::OSMESA PkgConfig::CAIRO uavplan::warnings)
+  PRIVATE uavplan::util uavplan::export PkgConfig::OSMESA PkgConfig::CAIRO uavplan::warnings)

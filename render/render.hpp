@@ -207,6 +207,21 @@ void render_coverage_map(const mission::Mission& mission, double altitude_m,
 Eigen::Vector2d coverage_map_px(const mission::Mission& mission, const FigureOptions& options,
                                 const Eigen::Vector2d& p_W);
 
+/// The leg map: the plan's battery legs (split at its recharge waypoints, as `export --format qgc`
+/// splits them) drawn over the area north up, one colour per leg with its number halfway along,
+/// the recharge pads, the take-off and the destination, no-fly cells and zones, and per leg its
+/// horizontal length, duration and battery at its end. Throws std::invalid_argument for a plan
+/// without trajectory.
+void render_leg_map(const mission::Mission& mission, const plan::Plan& plan,
+                    const FigureOptions& options, const std::filesystem::path& png);
+
+/// Where render_leg_map draws the world point (x, y) with these options.
+Eigen::Vector2d leg_map_px(const mission::Mission& mission, const FigureOptions& options,
+                           const Eigen::Vector2d& p_W);
+
+/// The colour of leg `leg_index` (0-based) in the leg map: matplotlib's tab10 cycle.
+Color leg_color(int leg_index);
+
 /// What render_all writes.
 struct RenderAllOptions {
   RenderOptions view3d;  ///< view is overridden for the two 3D images
@@ -218,7 +233,7 @@ struct RenderAllOptions {
 
 /// The standard set for a plan into dir (created if needed): 3d_overview.png, 3d_top.png,
 /// policy.png, battery.png, coverage.png (only with base stations), convergence.png (only with
-/// deltas). Returns the files written, in that order.
+/// deltas), legs.png (only with a trajectory). Returns the files written, in that order.
 std::vector<std::filesystem::path> render_all(const mission::Mission& mission,
                                               const plan::Plan& plan,
                                               const std::filesystem::path& dir,

@@ -37,6 +37,10 @@ std::vector<std::filesystem::path> render_all(const mission::Mission& m, const p
     out.push_back(dir / "convergence.png");
     render_convergence(o.deltas, o.convergence_episode, o.figures, out.back());
   }
+  if (!plan.trajectory.empty()) {
+    out.push_back(dir / "legs.png");
+    render_leg_map(m, plan, o.figures, out.back());
+  }
   return out;
 }
 

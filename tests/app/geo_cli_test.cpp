@@ -241,6 +241,16 @@ TEST(GeoCli, ExportRefusesWhatCannotBeFlown) {
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err.rfind(mm + ": /origin: expected an origin", 0), 0u) << r.err;
   }
+  // The OctoMap of the route's voxel maps needs no origin: 40 m fine cells and slabs 30-50-70 m
+  // lie on a 10 m lattice.
+  const auto octo = dir.path() / "octomap";
+  r = run({"export", mm, mp, "--format", "octomap", "-o", octo.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.rfind("uavplan: wrote " + (octo / "route.bt").string() + ": 5 route cells, ", 0),
+            0u)
+      << r.err;
+  EXPECT_NE(r.err.find("; resolution 10 m (every voxel box exact)\n"), std::string::npos) << r.err;
+  EXPECT_GT(std::filesystem::file_size(octo / "route.bt"), 0u);
   // A plan of another mission.
   json renamed = mission;
   renamed["name"] = "other";
@@ -259,7 +269,7 @@ TEST(GeoCli, ExportRefusesWhatCannotBeFlown) {
   // Formats.
   r = run({"export", m, p, "--format", "kml", "-o", out.string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "--format: expected qgc or geojson, got \"kml\"\n");
+  EXPECT_EQ(r.err, "--format: expected qgc, geojson or octomap, got \"kml\"\n");
   r = run({"export", m, p, "-o", out.string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--format is required"), std::string::npos) << r.err;

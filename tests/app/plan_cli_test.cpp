@@ -163,8 +163,9 @@ TEST(PlanCli, RenderAndPlanImagesWriteTheStandardSet) {
   ASSERT_EQ(
       run({"plan", mission.string(), "-q", "-o", plan.string(), "--images", images.string()}).code,
       0);
-  for (const char* f : {"3d_overview.png", "3d_top.png", "policy.png", "battery.png",
-                        "coverage.png", "convergence.png", "convergence.csv", "policy.txt"}) {
+  for (const char* f :
+       {"3d_overview.png", "3d_top.png", "policy.png", "battery.png", "coverage.png",
+        "convergence.png", "convergence.csv", "policy.txt", "legs.png"}) {
     EXPECT_TRUE(fs::exists(images / f)) << f;
   }
   const std::string csv = slurp(images / "convergence.csv");

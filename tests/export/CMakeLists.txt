@@ -1,5 +1,7 @@
 uavplan_add_test(test_export SOURCES export_test.cpp
                  LIBS uavplan::export uavplan::mission nlohmann_json::nlohmann_json)
+uavplan_add_test(test_export_octomap SOURCES octomap_export_test.cpp
+                 LIBS uavplan::export uavplan::fine uavplan::octomap)
 # MAVLink check of the exported legs with node-mavlink (tests/export/mavlink_check/): skipped
 # (exit 77) when node/npm are missing or npm cannot install the pinned package. Label slow: it
 # installs from the npm registry, once per build folder; the sanitizer build skips it.

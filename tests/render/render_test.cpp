@@ -484,7 +484,7 @@ TEST_F(RenderTest, RenderAllWritesTheStandardSet) {
   };
   const auto a = render_all(m, p, dir_ / "a", o);
   EXPECT_EQ(names(a), (std::vector<std::string>{"3d_overview.png", "3d_top.png", "policy.png",
-                                                "battery.png"}));
+                                                "battery.png", "legs.png"}));
   channel::BaseStation s;
   s.id = "g";
   s.position_m = {200, 200, 10};
@@ -492,15 +492,65 @@ TEST_F(RenderTest, RenderAllWritesTheStandardSet) {
   const std::vector<double> d{1.0, 0.5, 0.25, 0.0};
   o.deltas = d;
   const auto b = render_all(m, p, dir_ / "b", o);
-  EXPECT_EQ(names(b), (std::vector<std::string>{"3d_overview.png", "3d_top.png", "policy.png",
-                                                "battery.png", "coverage.png", "convergence.png"}));
+  EXPECT_EQ(names(b),
+            (std::vector<std::string>{"3d_overview.png", "3d_top.png", "policy.png", "battery.png",
+                                      "coverage.png", "convergence.png", "legs.png"}));
   for (const auto& f : b) {
     EXPECT_TRUE(Png(f).ok()) << f;
   }
   // Nothing but the PNGs (no temporary files left behind).
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_ / "b")) ++files;
-  EXPECT_EQ(files, 6);
+  EXPECT_EQ(files, 7);
+}
+
+// The leg map: each leg in its own colour, cells by kind under them, north up.
+TEST_F(RenderTest, LegMapDrawsEachLegInItsColourOverTheCells) {
+  const auto m = tiny_mission();
+  const auto p = tiny_plan();
+  FigureOptions o;  // 1000 × 750: 400 m of area over ~665 px
+  const fs::path f = dir_ / "legs.png";
+  render_leg_map(m, p, o, f);
+  const Png img(f);
+  ASSERT_TRUE(img.ok());
+  auto px = [&](double x, double y) { return leg_map_px(m, o, {x, y}); };
+  // Somewhere in the 5 × 5 pixels around the point, the colour (lines are anti-aliased).
+  auto near_has = [&](const Eigen::Vector2d& q, Rgb8 want) {
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        if (Png::near(img.at(Eigen::Vector2d(q.x() + dx, q.y() + dy)), want, 3)) return true;
+    return false;
+  };
+  auto rgb = [](const Color& c) {
+    return Rgb8{static_cast<std::uint8_t>(std::lround(c.r * 255)),
+                static_cast<std::uint8_t>(std::lround(c.g * 255)),
+                static_cast<std::uint8_t>(std::lround(c.b * 255))};
+  };
+  // Leg 1 (take-off to the recharge at (250, 150)) and leg 2 (on to the landing).
+  EXPECT_TRUE(near_has(px(100, 50), rgb(leg_color(0))));
+  EXPECT_TRUE(near_has(px(350, 300), rgb(leg_color(1))));
+  EXPECT_FALSE(near_has(px(100, 50), rgb(leg_color(1))));
+  EXPECT_NE(rgb(leg_color(0)), rgb(leg_color(1)));
+  // North up: y grows upward in the world, downward in the image.
+  EXPECT_LT(px(0, 400).y(), px(0, 0).y());
+  EXPECT_LT(px(0, 0).x(), px(400, 0).x());
+  // Cells by kind (alpha over the regular ground): no-fly (2, 1), power station (1, 2).
+  const Palette pal;
+  auto over = [](Rgb8 top, double a, Rgb8 under) {
+    auto ch = [&](int t, int u) {
+      return static_cast<std::uint8_t>(std::lround(a * t + (1 - a) * u));
+    };
+    return Rgb8{ch(top.r, under.r), ch(top.g, under.g), ch(top.b, under.b)};
+  };
+  EXPECT_TRUE(ColorNear(img.at(px(150, 250)), over(pal.no_fly, 0.8, pal.regular), 3));
+  EXPECT_TRUE(ColorNear(img.at(px(280, 120)), over(pal.power_station, 0.55, pal.regular), 3));
+  EXPECT_TRUE(ColorNear(img.at(px(50, 250)), pal.regular, 2));
+  // Same input, same bytes; no trajectory, no legs.
+  render_leg_map(m, p, o, dir_ / "legs2.png");
+  EXPECT_EQ(bytes(f), bytes(dir_ / "legs2.png"));
+  plan::Plan coarse = p;
+  coarse.trajectory.clear();
+  EXPECT_THROW(render_leg_map(m, coarse, o, dir_ / "legs3.png"), std::invalid_argument);
 }
 
 TEST(Colormaps, EndsAndClamping) {
