@@ -43,6 +43,7 @@ struct RotaryWingParams {
   double rotor_disc_area_m2{0.503};        ///< A
   double mass_kg{2.04};                    ///< climbing pays m·g·Δh
   double battery_wh{89.2};                 ///< a full battery
+  friend bool operator==(const RotaryWingParams&, const RotaryWingParams&) = default;
 };
 
 inline constexpr double kGravityMps2 = 9.80665;
@@ -75,6 +76,7 @@ struct UavParams {
   /// SPEC uav.land_to_recharge: every recharge on the ground at the pad (z = 0), reached by a
   /// descent from the first altitude and left by a climb to it, both paid by the energy model.
   bool land_to_recharge{false};
+  friend bool operator==(const UavParams&, const UavParams&) = default;
 };
 
 /// Tolerance on battery comparisons, in full batteries: energies are sums of floating point

@@ -1,6 +1,7 @@
 #include "planner/planner.hpp"
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "planner/coarse_adapter.hpp"
+#include "planner/incremental_world.hpp"
 #include "planner/macro_costs.hpp"
 #include "planner/refine.hpp"
 #include "planner/trajectory.hpp"
@@ -60,6 +62,12 @@ class TwoLevelPlanning {
       : m_(m), opt_(opt), air_cell_(airborne_cell(m, opt)), warm_(opt.coarse_warm_q) {
     res_.plan = base_plan(m, opt);
     if (air_cell_) start_ = coarse::StartState{to_coarse(*air_cell_), opt.airborne->battery};
+  }
+
+  /// The fine world once run() has built it (PlannerOptions::keep_world); null before.
+  std::shared_ptr<const FineWorld> take_world() {
+    if (fw_.maps.empty() || fw_.fields.size() != fw_.maps.size()) return nullptr;
+    return std::make_shared<const FineWorld>(std::move(fw_));
   }
 
   PlannerResult run() {
@@ -157,7 +165,13 @@ class TwoLevelPlanning {
     progress("voxel maps", 0.0);
     space_.emplace(m_, fine::make_world(m_), fine::make_coverage(m_));
     fw_.grid = m_.grid;
-    fw_.maps = fine::build_all_voxel_maps(*space_, opt_.threads);
+    if (opt_.reuse_world) {
+      fw_.maps = reuse_voxel_maps(*opt_.reuse_world, *space_, opt_.threads);
+      res_.stats.cells_built = rebuilt_count(*opt_.reuse_world);
+    } else {
+      fw_.maps = fine::build_all_voxel_maps(*space_, opt_.threads);
+      res_.stats.cells_built = fw_.maps.size();
+    }
     res_.stats.voxel_maps_s = seconds_since(t0);
     progress("voxel maps", 1.0);
     coarse_map_t0_ = Clock::now();
@@ -168,7 +182,11 @@ class TwoLevelPlanning {
         return false;
       }
     }
-    compute_hub_fields(fw_, m_, opt_.threads);
+    if (opt_.reuse_world) {
+      reuse_hub_fields(fw_, m_, *opt_.reuse_world, opt_.threads);
+    } else {
+      compute_hub_fields(fw_, m_, opt_.threads);
+    }
     return true;
   }
 
@@ -309,7 +327,10 @@ PlannerOptions options_from_mission(const mission::Mission& m) {
 }
 
 PlannerResult plan_mission(const mission::Mission& m, const PlannerOptions& options) {
-  return TwoLevelPlanning(m, options).run();
+  TwoLevelPlanning planning(m, options);
+  PlannerResult r = planning.run();
+  if (options.keep_world) r.world = planning.take_world();
+  return r;
 }
 
 }  // namespace uavplan::planner

@@ -12,8 +12,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +26,9 @@
 #include "plan/plan.hpp"
 
 namespace uavplan::planner {
+
+struct FineWorld;    // planner/macro_costs.hpp
+struct ReusedWorld;  // planner/incremental_world.hpp
 
 /// A UAV already in the air (re-planning, planner/replan.hpp): where it is, its battery there and
 /// the mission time. The plan then starts at this point instead of the take-off.
@@ -55,6 +60,13 @@ struct PlannerOptions {
   /// (coarse::EnergyParams::warm_q). Coarse re-plans after feedback then warm-start from the
   /// previous attempt's table too. Empty = cold start (the behaviour of a fresh plan).
   std::vector<double> coarse_warm_q{};
+  /// Incremental re-planning (planner/incremental_world.hpp): take the voxel maps and hub fields
+  /// of an earlier plan's fine world for every cell it does not mark for rebuilding, instead of
+  /// building them. The result is the same as without it when the marked cells include every
+  /// cell whose voxel map differs (planner/replan.hpp: touched_cells). Null: build every cell.
+  std::shared_ptr<const ReusedWorld> reuse_world{};
+  /// Return the fine world in PlannerResult::world (for a later incremental re-plan).
+  bool keep_world{false};
 };
 
 /// Options from the mission's own `coarse.method`, `fine.method` and `seed`.
@@ -74,6 +86,7 @@ struct PlannerStats {
   double energy_before_smoothing{0.0};
   double energy_after_smoothing{0.0};
   std::vector<std::string> notes;  ///< cells made no-fly, stations unusable, re-plan causes
+  std::size_t cells_built{0};      ///< voxel maps built (the others taken from reuse_world)
 };
 
 /// A plan with what produced it: the coarse answer (deltas for Fig. 3) and the map it ran on.
@@ -81,6 +94,9 @@ struct PlannerResult {
   plan::Plan plan;
   coarse::CoarseResult coarse;
   PlannerStats stats;
+  /// With PlannerOptions::keep_world: the fine world the plan was made on (voxel maps and hub
+  /// fields of every cell); null for coarse-only plans and plans that stopped before it.
+  std::shared_ptr<const FineWorld> world;
 };
 
 /// Plans the mission. Infeasible missions come back as plan.feasible = false with a reason naming

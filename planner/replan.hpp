@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,16 +55,45 @@ FlightState flight_state_at(const plan::Plan& p, const mission::UavParams& uav, 
 std::vector<plan::Waypoint> flown_prefix(const plan::Plan& p, const FlightState& s,
                                          const mission::UavParams& uav);
 
-/// The previous coarse learner's Q table (the warm start): the plan file does not carry it, so it
-/// is re-derived by planning the original mission again with the same options (deterministic:
-/// the same mission, seed and flags give the same plan, hence the same table). Empty q for the
-/// exact method (nothing to warm-start).
+/// What a re-plan takes over from the plan it re-plans: the previous coarse learner's Q table
+/// (the warm start) and the fine world the plan was made on (voxel maps and hub fields, reused
+/// for every cell the update does not touch). The plan file carries neither: previous_coarse
+/// re-derives both by planning the original mission again with the same options (deterministic:
+/// the same mission, seed and flags give the same plan, hence the same table and world), or a
+/// state saved beside the plan provides them (planner/replan_state.hpp). Empty q for the exact
+/// method (nothing to warm-start).
 struct WarmStart {
   std::vector<double> q;
   double energy_quantum{0.0};
   plan::Plan reproduced;  ///< the plan that run produced (the CLI compares it with PLAN)
+  std::shared_ptr<const FineWorld> world;  ///< null: the re-plan builds every voxel map
 };
 WarmStart previous_coarse(const mission::Mission& original, const PlannerOptions& options);
+
+/// The macro cells whose voxel maps (fine/voxel_map.hpp) may differ between two missions of the
+/// same area that differ in base stations, no-fly zones, no-fly cells and obstacles (what an
+/// update file changes). A cell's map reads the world only in its region: the voxel centres and
+/// the segments between them, the face crossings up to half a fine cell into each neighbour
+/// (a plus-shaped area) and the pads' ground segments, from the ground to the top altitude. So:
+/// - a station added, removed or changed (moved, other power or antenna): the cells whose region
+///   meets the disc of its reach (channel::CoverageField::reach_m: eq. 1's radius, or
+///   reach_bound_m for the 3GPP models and antennas) around its old and its new position —
+///   without min_sinr_db coverage is "some station covers the point", and a station covers
+///   nothing beyond its reach;
+/// - a zone, a box (inflated by the UAV's safety radius) or a no-fly cell added or removed: the
+///   cells whose region it overlaps (a no-fly cell: itself and its four neighbours).
+/// Every cell (all = true, with the reason) when the locality argument does not hold: stations
+/// changed under min_sinr_db (every station interferes everywhere), a change between no
+/// stations (no coverage constraint) and some, between the paper's model and the generic one
+/// (an antenna appears), an unbounded reach, or a difference elsewhere (grid, UAV, radio,
+/// OctoMap, start, destination, duplicate station ids).
+struct TouchedCells {
+  std::vector<std::uint8_t> cells;  ///< per macro_index: 1 = its voxel map may differ
+  std::size_t count{0};             ///< cells marked
+  bool all{false};                  ///< every cell, for the reason in why_all
+  std::string why_all;
+};
+TouchedCells touched_cells(const mission::Mission& original, const mission::Mission& updated);
 
 /// What a re-plan produced.
 struct ReplanResult {
