@@ -92,7 +92,8 @@ class Reader {
   // A length, at most `max` items of `item_bytes` bytes each and no more than the bytes left.
   std::size_t length(std::size_t max, std::size_t item_bytes, const char* what) {
     const auto n = pod<std::uint64_t>(what);
-    if (n > max || n * item_bytes > bytes_.size() - at_) fail(std::string("bad length of ") + what);
+    if (n > max) fail(std::string("bad length of ") + what);
+    if (n * item_bytes > bytes_.size() - at_) fail(std::string("truncated at ") + what);
     return static_cast<std::size_t>(n);
   }
   template <typename T>

@@ -12,3 +12,9 @@ uavplan_add_test(test_replan SOURCES replan_test.cpp
 add_executable(write_random_missions write_random_missions.cpp)
 target_link_libraries(write_random_missions PRIVATE uavplan::mission uavplan::warnings)
 target_include_directories(write_random_missions PRIVATE ${PROJECT_SOURCE_DIR})
+# Incremental re-planning: touched cells, reused fine worlds, the saved state (small mission);
+# the default mission's update (a few seconds of full builds: slow).
+uavplan_add_test(test_incremental SOURCES incremental_test.cpp
+                 LIBS uavplan::planner uavplan::plan uavplan::mission uavplan::fine)
+uavplan_add_test(test_incremental_default SOURCES incremental_default_test.cpp
+                 LIBS uavplan::planner uavplan::plan uavplan::mission uavplan::fine LABELS slow)
