@@ -57,6 +57,8 @@ CLI::App* add_plan(CLI::App& app, PlanOptions& o) {
   sub->add_flag("--coarse-only", o.coarse_only, "plan the coarse level alone (no trajectory)");
   sub->add_option("--threads", o.threads,
                   "worker threads (0 = all cores; the plan does not depend on it)");
+  sub->add_option("--save-state", o.save_state,
+                  "also write what `replan --state` needs (Q table, voxel maps; docs/replan.md)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }
@@ -93,6 +95,9 @@ CLI::App* add_replan(CLI::App& app, ReplanCliOptions& o) {
   sub->add_option("--threads", o.threads,
                   "worker threads (0 = all cores; the plan does not depend on it)");
   sub->add_flag("--cold", o.cold, "do not warm-start the coarse learner (for comparison)");
+  sub->add_option("--state", o.state,
+                  "the state `plan --save-state` wrote for PLAN: no re-planning of the original "
+                  "mission, only the voxel maps the update touches are rebuilt");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }

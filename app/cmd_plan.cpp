@@ -11,6 +11,7 @@
 #include "plan/plan_io.hpp"
 #include "plan/verify.hpp"
 #include "planner/planner.hpp"
+#include "planner/replan_state.hpp"
 #include "render/render.hpp"
 #include "util/atomic_write.hpp"
 
@@ -44,6 +45,24 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       !std::filesystem::is_directory(o.output->parent_path())) {
     throw mission::InputError(o.output->string(), "", "the output folder does not exist");
   }
+  if (o.save_state) {
+    // What `replan --state` can start from: a full plan of a method that re-plans mid-flight.
+    if (o.save_state->has_parent_path() &&
+        !std::filesystem::is_directory(o.save_state->parent_path())) {
+      throw mission::InputError(o.save_state->string(), "", "the output folder does not exist");
+    }
+    if (po.coarse_only) {
+      throw mission::InputError("--save-state", "",
+                                "expected a full plan (replan starts from a trajectory), got "
+                                "--coarse-only");
+    }
+    if (po.coarse_method == mission::CoarseMethod::paper) {
+      throw mission::InputError("--save-state", "",
+                                "expected the energy or exact coarse method (replan cannot "
+                                "re-plan a paper plan), got paper");
+    }
+    po.keep_world = true;
+  }
   const auto t_start = Clock::now();
   Clock::time_point t_stage = t_start;
   if (!o.quiet) {
@@ -63,6 +82,14 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     plan::write_plan_atomic(r.plan, *o.output);
   } else {
     out << json;
+  }
+  if (o.save_state) {
+    if (r.plan.feasible) {
+      util::write_file_atomic(*o.save_state, planner::state_to_bytes(m, r), "state ");
+      if (!o.quiet) err << "uavplan: wrote the re-plan state " << o.save_state->string() << '\n';
+    } else if (!o.quiet) {
+      err << "uavplan: no re-plan state written: the plan is infeasible\n";
+    }
   }
   if (o.images) {
     std::filesystem::create_directories(*o.images);

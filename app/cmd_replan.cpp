@@ -10,6 +10,7 @@
 #include "plan/plan_io.hpp"
 #include "planner/planner.hpp"
 #include "planner/replan.hpp"
+#include "planner/replan_state.hpp"
 #include "render/render.hpp"
 
 namespace uavplan::app {
@@ -58,11 +59,19 @@ int cmd_replan(const ReplanCliOptions& o, std::ostream& out, std::ostream& err) 
     throw mission::InputError(o.output->string(), "", "the output folder does not exist");
   }
 
-  // 2. The warm start: the previous coarse Q table, re-derived by planning the original mission
-  //    again with the plan's own seed and methods (the plan file does not carry the table).
+  // 2. What the re-plan takes over from PLAN: the previous coarse Q table (the warm start) and
+  //    the fine world (reused for every cell the update does not touch). From the state file
+  //    `plan --save-state` wrote, checked against MISSION and PLAN; else re-derived by planning
+  //    the original mission again with the plan's own seed and methods (the plan file carries
+  //    neither).
   planner::WarmStart warm;
-  if (!o.cold && po.coarse_method == mission::CoarseMethod::energy && o.at_time_s > 0.0 &&
-      o.at_time_s < end_s) {
+  if (o.state) {
+    warm = planner::checked_warm_start(planner::read_state(*o.state), m, old, *o.state);
+    if (o.cold || po.coarse_method != mission::CoarseMethod::energy || !(o.at_time_s > 0.0)) {
+      warm.q.clear();  // the same warm start as without the state
+    }
+  } else if (!o.cold && po.coarse_method == mission::CoarseMethod::energy && o.at_time_s > 0.0 &&
+             o.at_time_s < end_s) {
     if (!o.quiet) err << "uavplan: re-deriving the previous coarse Q table ..." << std::endl;
     warm = planner::previous_coarse(m, po);
     if (!o.quiet && !(warm.reproduced == old)) {

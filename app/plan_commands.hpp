@@ -15,7 +15,7 @@
 namespace uavplan::app {
 
 /// `uavplan plan MISSION [-o PLAN] [--images DIR] [--seed N] [--coarse M] [--fine M]
-/// [--coarse-only] [--threads N] [--quiet]`.
+/// [--coarse-only] [--threads N] [--save-state FILE] [--quiet]`.
 struct PlanOptions {
   std::filesystem::path mission;
   std::optional<std::filesystem::path> output;  ///< none: the plan goes to stdout
@@ -25,6 +25,8 @@ struct PlanOptions {
   std::optional<std::string> fine;              ///< q | exact (none: mission's)
   bool coarse_only{false};
   unsigned threads{0};
+  /// Also write the re-plan state (planner/replan_state.hpp) of a feasible plan here.
+  std::optional<std::filesystem::path> save_state;
   bool quiet{false};
 };
 /// Plans; writes the plan (atomically) even when infeasible. 0 feasible, 1 infeasible.
@@ -44,9 +46,9 @@ struct VerifyCliOptions {
 int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& err);
 
 /// `uavplan replan MISSION PLAN UPDATE --at-time T [-o NEW_PLAN] [--images DIR] [--threads N]
-/// [--cold] [--quiet]` (docs/replan.md): re-plans PLAN from the UAV's state at T on the mission
-/// changed by UPDATE. 0 feasible, 1 infeasible, 2 bad input (T outside the plan, an infeasible or
-/// coarse-only plan, a plan of another mission, a bad update).
+/// [--cold] [--state FILE] [--quiet]` (docs/replan.md): re-plans PLAN from the UAV's state at T on
+/// the mission changed by UPDATE. 0 feasible, 1 infeasible, 2 bad input (T outside the plan, an
+/// infeasible or coarse-only plan, a plan of another mission, a bad update).
 struct ReplanCliOptions {
   std::filesystem::path mission;
   std::filesystem::path plan;
@@ -56,6 +58,8 @@ struct ReplanCliOptions {
   std::optional<std::filesystem::path> images;  ///< render the updated mission's images there
   unsigned threads{0};
   bool cold{false};  ///< no warm start (for comparison)
+  /// The state `plan --save-state` wrote beside PLAN: no re-planning of the original mission.
+  std::optional<std::filesystem::path> state;
   bool quiet{false};
 };
 int cmd_replan(const ReplanCliOptions& o, std::ostream& out, std::ostream& err);
