@@ -76,6 +76,9 @@ int main(int argc, char** argv) {
         if (k == "warm") w = warm;
         if (k != "fresh") oi.coarse_energy_quantum = warm.energy_quantum;
         if (k == "warm") w.reproduced = {};
+        // Every variant builds every cell: this bench compares coarse starts, not fine reuse
+        // (bench_replan_incremental measures that).
+        w.world.reset();
         t0 = std::chrono::steady_clock::now();
         const planner::ReplanResult r = planner::replan_mission(m, old, updated, T, oi, w);
         row.wall_s.push_back(
