@@ -140,6 +140,7 @@ class Reader {
     return f;
   }
   bool done() const { return at_ == bytes_.size(); }
+  std::size_t left() const { return bytes_.size() - at_; }
 
  private:
   std::string_view bytes_;
@@ -305,6 +306,11 @@ ReplanState parse_state(std::string_view bytes, const std::filesystem::path& sou
   world->grid = g;
   const std::size_t v = g.voxels_per_macro();
   const std::size_t ground = static_cast<std::size_t>(g.fine_rows) * g.fine_cols;
+  // Every cell's map takes its three lengths and arrays: a grid the file cannot hold is refused
+  // before anything is allocated for it.
+  if (g.macro_count() > in.left() / (3 * sizeof(std::uint64_t) + 2 * v + ground)) {
+    in.fail("truncated: the grid it declares does not fit in the file");
+  }
   world->maps.resize(g.macro_count());
   for (std::size_t i = 0; i < g.macro_count(); ++i) {
     fine::FineVoxelMap& map = world->maps[i];

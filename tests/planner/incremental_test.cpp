@@ -256,6 +256,18 @@ TEST(ReplanState, RefusesAnotherMissionAnotherPlanAndOtherFiles) {
   v2[16] = 2;  // the version's low byte (little-endian machines)
   EXPECT_THAT(state_error(v2, o.m, o.r.plan), HasSubstr("got version 2"));
   EXPECT_THAT(state_error(bytes + "x", o.m, o.r.plan), HasSubstr("end mark"));
+  // A huge grid declared in a small file is refused before anything is allocated for it: the
+  // grid's rows and cols (u32) follow the header, the fingerprint, digest, quantum and table.
+  std::string header = bytes;
+  const std::size_t grid_at = 16 + 4 + 4 + 8 + planner::mission_fingerprint(o.m).size() + 8 + 8 +
+                              8 + 8 * o.r.coarse.q.size();
+  ASSERT_EQ(header[grid_at], 5);  // rows of the small mission (little-endian)
+  for (std::size_t k : {grid_at, grid_at + 4}) {
+    header[k] = static_cast<char>(0x60);  // 60000 = 0xEA60
+    header[k + 1] = static_cast<char>(0xEA);
+  }
+  EXPECT_THAT(state_error(header, o.m, o.r.plan),
+              HasSubstr("the grid it declares does not fit in the file"));
   planner::PlannerResult no_world = o.r;
   no_world.world.reset();
   EXPECT_THROW(planner::state_to_bytes(o.m, no_world), std::invalid_argument);
