@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -424,18 +425,19 @@ std::vector<channel::BaseStation> read_base_stations(const Reader& r, const json
   const std::string p = "/base_stations";
   r.array(j, p, "stations", MissionLimits::max_base_stations);
   std::vector<channel::BaseStation> stations;
-  std::vector<std::pair<std::string, std::size_t>> ids;  // sorted (id, index) for duplicates
+  stations.reserve(j.size());
+  // id → index of its first station: a hash lookup per station, not a scan (10^6 stations).
+  std::unordered_map<std::string, std::size_t> first_of_id;
+  first_of_id.reserve(j.size());
   for (std::size_t i = 0; i < j.size(); ++i) {
     const Obj o(
         r, j[i], child(p, i),
         {"id", "type", "position_m", "lat_deg", "lon_deg", "height_m", "tx_power_dbm", "antenna"});
     channel::BaseStation s;
     s.id = r.string(o.require("id"), o.at("id"), 64);
-    for (std::size_t k = 0; k < stations.size(); ++k) {
-      if (stations[k].id == s.id) {
-        r.fail(o.at("id"), "expected a unique station id, got " + describe(j[i]["id"]) +
-                               " again (first at " + child(child(p, k), "id") + ")");
-      }
+    if (const auto [it, fresh] = first_of_id.emplace(s.id, i); !fresh) {
+      r.fail(o.at("id"), "expected a unique station id, got " + describe(j[i]["id"]) +
+                             " again (first at " + child(child(p, it->second), "id") + ")");
     }
     if (const json* v = o.find("type")) {
       if (v->is_string() && v->get_ref<const std::string&>() == "ground") {
@@ -643,8 +645,14 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   }
   if (const json* v = o.find("power_stations"))
     m.power_stations = read_power_stations(r, *v, g, frame);
+  // One flag per macro cell, not a scan of no_fly_cells per power station: both lists may hold
+  // up to the whole grid (4·10^6 cells).
+  std::vector<std::uint8_t> no_fly(m.power_stations.empty() ? 0 : g.macro_count(), 0);
+  if (!no_fly.empty()) {
+    for (const auto& c : m.no_fly_cells) no_fly[geometry::macro_index(g, c)] = 1;
+  }
   for (std::size_t i = 0; i < m.power_stations.size(); ++i) {
-    if (m.is_no_fly_cell(m.power_stations[i])) {
+    if (no_fly[geometry::macro_index(g, m.power_stations[i])] != 0) {
       r.fail(child("/power_stations", i), "expected a cell that is not a no-fly cell, got " +
                                               geometry::to_string(m.power_stations[i]) +
                                               " (listed in /no_fly_cells)");

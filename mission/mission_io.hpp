@@ -27,11 +27,15 @@ struct MissionLimits {
       1'000'000'000;  ///< rows·cols·fine.rows·fine.cols·levels
   static constexpr std::size_t max_zones = 10'000;
   static constexpr std::size_t max_obstacles = 100'000;
-  static constexpr std::size_t max_base_stations = 1'000;  ///< listed in base_stations
+  /// Listed in base_stations (issue 12: a country's towers). Memory per station is bounded
+  /// (about 200 bytes in the Mission, `validate` reports it); the JSON text of 10^6 stations is
+  /// ~80 MB, hence max_file_bytes.
+  static constexpr std::size_t max_base_stations = 1'000'000;
   static constexpr std::size_t max_station_files = 100;
-  static constexpr std::size_t max_station_file_towers = 10'000;  ///< kept from all files
+  static constexpr std::size_t max_station_file_towers = 1'000'000;  ///< kept from all files
   static constexpr std::size_t max_name_bytes = 200;
-  static constexpr std::uintmax_t max_file_bytes = 16u * 1024u * 1024u;  ///< bounds parse memory
+  /// Bounds the parser's memory: 10^6 listed stations or a 2000 × 2000 grid's no-fly cells fit.
+  static constexpr std::uintmax_t max_file_bytes = 256u * 1024u * 1024u;
   static constexpr int max_json_depth = 32;  ///< nesting of arrays/objects in the document
 };
 

@@ -178,7 +178,9 @@ MapUpdate read_update(const std::filesystem::path& file, const Mission& m) {
     fail(file, "", "expected an update file (JSON), but it does not exist or is not a file");
   }
   if (std::filesystem::file_size(file, ec) > MissionLimits::max_file_bytes) {
-    fail(file, "", "expected at most 16 MiB of JSON");
+    fail(
+        file, "",
+        "expected at most " + std::to_string(MissionLimits::max_file_bytes >> 20) + " MiB of JSON");
   }
   std::ifstream f(file, std::ios::binary);
   std::ostringstream text;
