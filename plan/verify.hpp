@@ -84,6 +84,12 @@ struct VerifyOptions {
   double distance_rel_tol{1e-6};  ///< summary distance: |Δ| ≤ tol·(1 + d)
   double position_tol_m{1e-6};    ///< ground (z = 0), altitude ceiling and clearance slack
   double coverage_tol_db{1e-9};   ///< SNR/SINR threshold slack (floating-point rounding only)
+  /// true: the best server of a sample is found with the verifier's own spatial index of the
+  /// stations (plan/detail/station_index.hpp; the same verdicts and messages as the scan, in time
+  /// that follows the stations nearby); false: every station is scanned per sample, the reference
+  /// the index is tested against. The index applies to free space with isotropic stations and no
+  /// min_sinr_db; otherwise every sample scans all stations whatever this says.
+  bool station_index{true};
   bool check_pad_segment_coverage{true};  ///< false: the vertical take-off/landing segments and
                                           ///< their ground waypoints skip the coverage test only
   /// Time window of the space checks, for re-planned plans (docs/replan.md): a plan re-planned

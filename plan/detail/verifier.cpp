@@ -46,6 +46,11 @@ Verifier::Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions
   for (const MacroCell& c : m.no_fly_cells) {
     if (geometry::contains(g_, c)) no_fly_[geometry::macro_index(g_, c)] = 1;
   }
+  ps_.assign(g_.macro_count(), 0);
+  for (const MacroCell& c : m.power_stations) {
+    if (geometry::contains(g_, c)) ps_[geometry::macro_index(g_, c)] = 1;
+  }
+  if (geometry::contains(g_, m.start)) ps_[geometry::macro_index(g_, m.start)] = 1;
   max_alt_m_ = g_.altitudes_m.empty()
                    ? 0.0
                    : *std::max_element(g_.altitudes_m.begin(), g_.altitudes_m.end());
@@ -61,6 +66,9 @@ Verifier::Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions
     const auto& z = m.no_fly_zones[i];
     zone_bins_.add(static_cast<int>(i), z.center_m.x() - z.radius_m, z.center_m.y() - z.radius_m,
                    z.center_m.x() + z.radius_m, z.center_m.y() + z.radius_m, 0.0);
+  }
+  if (o.station_index && paper_radio_ && !m.radio.min_sinr_db && !m.base_stations.empty()) {
+    station_index_ = std::make_unique<StationIndex>(m.base_stations, m.radio);
   }
   if (m.octomap_path) octomap_ = std::make_unique<OctomapObstacles>(*m.octomap_path);
 }

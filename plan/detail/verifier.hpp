@@ -17,6 +17,7 @@
 #include "mission/mission.hpp"
 #include "plan/detail/bins.hpp"
 #include "plan/detail/octomap_obstacles.hpp"
+#include "plan/detail/station_index.hpp"
 #include "plan/plan.hpp"
 #include "plan/verify.hpp"
 
@@ -47,7 +48,10 @@ class Verifier {
 
   void add(Violation v) { rep_.violations.push_back(std::move(v)); }
 
-  bool is_ps(const MacroCell& c) const { return m_.is_power_station(c); }
+  // A flag per macro cell (power_stations may list the whole grid): not Mission's list scan.
+  bool is_ps(const MacroCell& c) const {
+    return geometry::contains(g_, c) && ps_[geometry::macro_index(g_, c)] != 0;
+  }
 
   bool windowed() const { return o_.from_time_s.has_value() || o_.until_time_s.has_value(); }
   // Inside the time window, with the same slack as the time checks.
@@ -98,6 +102,7 @@ class Verifier {
   const VerifyOptions& o_;
   const geometry::GridSpec& g_;
   std::vector<std::uint8_t> no_fly_;
+  std::vector<std::uint8_t> ps_;  ///< power stations, the start included
   double max_alt_m_{0.0};
   /// Free space with isotropic stations: the paper's SNR rule (link_at); otherwise coverage
   /// probability (radio_3gpp).
@@ -105,6 +110,8 @@ class Verifier {
   double r_{0.0};
   Bins box_bins_, zone_bins_;
   std::unique_ptr<OctomapObstacles> octomap_;
+  /// The best-server index (VerifyOptions::station_index) when the radio allows one.
+  std::unique_ptr<StationIndex> station_index_;
   VerifyReport rep_;
 };
 

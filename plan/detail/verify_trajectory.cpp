@@ -71,7 +71,8 @@ void Verifier::test_point(const Vec3& p, const std::vector<int>& boxes,
                          " < min_coverage_probability " + num(m_.radio.min_coverage_probability)});
     }
   } else if (!skip_coverage && !m_.base_stations.empty()) {
-    const Link l = link_at(m_.base_stations, m_.radio, p, o_.coverage_tol_db);
+    const Link l = station_index_ ? station_index_->best_link(p, o_.coverage_tol_db)
+                                  : link_at(m_.base_stations, m_.radio, p, o_.coverage_tol_db);
     if (!l.covered) {
       const auto& id = m_.base_stations[static_cast<std::size_t>(l.best)].id;
       std::string msg = "best server " + id + ": SNR " + num(l.snr_db) + " dB";
