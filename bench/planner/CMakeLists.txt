@@ -2,3 +2,5 @@ uavplan_add_bench(bench_two_level SOURCES two_level_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
 uavplan_add_bench(bench_replan SOURCES replan_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
+# Scale missions (issue 12 §4): the generator as a tool, and the planning-cost bench over it.
+uavplan_add_bench(make_scale_mission SOURCES make_scale_mission.cpp LIBS)
