@@ -8,6 +8,6 @@ function(uavplan_add_bench name)
   target_compile_definitions(${name} PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(layer channel coarse fine geometry planner render)
+foreach(layer channel coarse fine geometry plan planner render)
   add_subdirectory(${layer})
 endforeach()

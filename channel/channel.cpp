@@ -303,6 +303,7 @@ CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radi
       max_reach_m = std::max(max_reach_m, reach_m_[i]);
     }
   }
+  build_position_grid();
   // Buckets pay off from a few dozen stations; with SINR every station interferes: no pruning.
   constexpr std::size_t kBucketFrom = 16;
   constexpr int kMaxBucketsPerAxis = 1024;
@@ -320,29 +321,151 @@ CoverageField::CoverageField(std::vector<BaseStation> stations, RadioParams radi
   bucket_origin_m_ = lo;
   buckets_x_ = static_cast<int>(std::ceil(extent.x() / bucket_m_)) + 1;
   buckets_y_ = static_cast<int>(std::ceil(extent.y() / bucket_m_)) + 1;
-  buckets_.assign(static_cast<std::size_t>(buckets_x_) * buckets_y_, {});
-  for (std::size_t i = 0; i < positions_m_.size(); ++i) {
-    // Conservative: the reach (the ball's horizontal extent), inflated by a metre (d is clamped
-    // at 1 m).
-    const double r = reach_m_[i] * (1.0 + 1e-9) + 1.0;
-    const Eigen::Vector2d c = positions_m_[i].head<2>() - bucket_origin_m_;
-    const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - r) / bucket_m_)));
-    const int x1 = std::min(buckets_x_ - 1, static_cast<int>(std::floor((c.x() + r) / bucket_m_)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - r) / bucket_m_)));
-    const int y1 = std::min(buckets_y_ - 1, static_cast<int>(std::floor((c.y() + r) / bucket_m_)));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        buckets_[static_cast<std::size_t>(y) * buckets_x_ + x].push_back(static_cast<int>(i));
+  const std::size_t buckets = static_cast<std::size_t>(buckets_x_) * buckets_y_;
+  // Two passes over the stations (count per bucket, then fill), so that the lists sit back to
+  // back: pass 0 counts into bucket_first_[b + 1], pass 1 writes at the running offsets.
+  bucket_first_.assign(buckets + 1, 0);
+  std::vector<std::uint32_t> next;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < positions_m_.size(); ++i) {
+      // Conservative: the reach (the ball's horizontal extent), inflated by a metre (d is
+      // clamped at 1 m).
+      const double r = reach_m_[i] * (1.0 + 1e-9) + 1.0;
+      const Eigen::Vector2d c = positions_m_[i].head<2>() - bucket_origin_m_;
+      const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - r) / bucket_m_)));
+      const int x1 =
+          std::min(buckets_x_ - 1, static_cast<int>(std::floor((c.x() + r) / bucket_m_)));
+      const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - r) / bucket_m_)));
+      const int y1 =
+          std::min(buckets_y_ - 1, static_cast<int>(std::floor((c.y() + r) / bucket_m_)));
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const std::size_t b = static_cast<std::size_t>(y) * buckets_x_ + x;
+          if (pass == 0) {
+            ++bucket_first_[b + 1];
+          } else {
+            bucket_items_[next[b]++] = static_cast<int>(i);
+          }
+        }
+      }
+    }
+    if (pass == 0) {
+      for (std::size_t b = 0; b < buckets; ++b) bucket_first_[b + 1] += bucket_first_[b];
+      bucket_items_.resize(bucket_first_[buckets]);
+      next.assign(bucket_first_.begin(), bucket_first_.end() - 1);
+    }
   }
   use_buckets_ = true;
 }
 
-const std::vector<int>* CoverageField::bucket_of(const Eigen::Vector3d& p_W) const {
+void CoverageField::build_position_grid() {
+  // Paper's model only (best_snr_db's other branch scans), from a few dozen stations on.
+  constexpr std::size_t kFrom = 16;
+  constexpr int kMaxCellsPerAxis = 1024;
+  if (!paper_ || positions_m_.size() < kFrom) return;
+  Eigen::Vector2d lo = positions_m_.front().head<2>(), hi = lo;
+  for (const auto& p : positions_m_) {
+    if (!p.allFinite()) return;
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  }
+  for (double k : snr_gain_m2_) {
+    if (!std::isfinite(k)) return;
+    max_snr_gain_m2_ = std::max(max_snr_gain_m2_, k);
+  }
+  const Eigen::Vector2d extent = (hi - lo).cwiseMax(1.0);
+  position_cell_m_ =
+      std::max({std::sqrt(extent.x() * extent.y() / static_cast<double>(positions_m_.size())),
+                extent.maxCoeff() / kMaxCellsPerAxis, 1.0});
+  position_origin_m_ = lo;
+  positions_x_ =
+      std::min(kMaxCellsPerAxis, static_cast<int>(std::floor(extent.x() / position_cell_m_)) + 1);
+  positions_y_ =
+      std::min(kMaxCellsPerAxis, static_cast<int>(std::floor(extent.y() / position_cell_m_)) + 1);
+  const auto cell_of = [&](const Eigen::Vector3d& p) {
+    const int cx = std::clamp(static_cast<int>(std::floor((p.x() - lo.x()) / position_cell_m_)), 0,
+                              positions_x_ - 1);
+    const int cy = std::clamp(static_cast<int>(std::floor((p.y() - lo.y()) / position_cell_m_)), 0,
+                              positions_y_ - 1);
+    return static_cast<std::size_t>(cy) * positions_x_ + static_cast<std::size_t>(cx);
+  };
+  position_first_.assign(static_cast<std::size_t>(positions_x_) * positions_y_ + 1, 0);
+  for (const auto& p : positions_m_) ++position_first_[cell_of(p) + 1];
+  for (std::size_t c = 1; c < position_first_.size(); ++c)
+    position_first_[c] += position_first_[c - 1];
+  position_items_.resize(positions_m_.size());
+  std::vector<std::uint32_t> next(position_first_.begin(), position_first_.end() - 1);
+  for (std::size_t i = 0; i < positions_m_.size(); ++i) {
+    position_items_[next[cell_of(positions_m_[i])]++] = static_cast<int>(i);
+  }
+  use_positions_ = true;
+}
+
+double CoverageField::best_snr_linear_near(const Eigen::Vector3d& p_W) const {
+  double best = 0.0;
+  const auto visit = [&](int cx, int cy) {
+    const std::size_t c =
+        static_cast<std::size_t>(cy) * positions_x_ + static_cast<std::size_t>(cx);
+    for (std::uint32_t k = position_first_[c]; k < position_first_[c + 1]; ++k) {
+      const auto i = static_cast<std::size_t>(position_items_[k]);
+      best = std::max(best, snr_gain_m2_[i] / std::max((p_W - positions_m_[i]).squaredNorm(), 1.0));
+    }
+  };
+  constexpr double kFar = 8.0 * 1024;  // cells; keeps the ring arithmetic in int
+  const auto coord = [&](double v, double o) {
+    return static_cast<int>(std::clamp(std::floor((v - o) / position_cell_m_), -kFar, kFar));
+  };
+  const int px = coord(p_W.x(), position_origin_m_.x());
+  const int py = coord(p_W.y(), position_origin_m_.y());
+  const int last_ring = std::max({px, positions_x_ - 1 - px, py, positions_y_ - 1 - py});
+  for (int ring = 0; ring <= last_ring; ++ring) {
+    if (ring >= 2 && best > 0.0) {
+      // Every station from this ring on is ≥ (ring − 1)·cell away horizontally, hence in 3D;
+      // the bound is inflated by 1e-9 against rounding in the squared distances.
+      const double gap_m = (ring - 1) * position_cell_m_;
+      if (max_snr_gain_m2_ / std::max(gap_m * gap_m, 1.0) * (1.0 + 1e-9) < best) break;
+    }
+    const int x0 = px - ring, x1 = px + ring, y0 = py - ring, y1 = py + ring;
+    for (int y : {y0, y1}) {
+      if (y >= 0 && y < positions_y_) {
+        for (int x = std::max(x0, 0); x <= std::min(x1, positions_x_ - 1); ++x) visit(x, y);
+      }
+      if (ring == 0) break;
+    }
+    if (ring == 0) continue;
+    for (int x : {x0, x1}) {
+      if (x < 0 || x >= positions_x_) continue;
+      for (int y = std::max(y0 + 1, 0); y <= std::min(y1 - 1, positions_y_ - 1); ++y) visit(x, y);
+    }
+  }
+  return best;
+}
+
+std::span<const int> CoverageField::bucket_of(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector2d q = (p_W.head<2>() - bucket_origin_m_) / bucket_m_;
   if (!(q.x() >= 0.0) || !(q.y() >= 0.0) || q.x() >= buckets_x_ || q.y() >= buckets_y_) {
-    return nullptr;  // outside every ball (or not finite)
+    return {};  // outside every ball (or not finite)
   }
-  return &buckets_[static_cast<std::size_t>(q.y()) * buckets_x_ + static_cast<std::size_t>(q.x())];
+  const std::size_t b =
+      static_cast<std::size_t>(q.y()) * buckets_x_ + static_cast<std::size_t>(q.x());
+  return {bucket_items_.data() + bucket_first_[b], bucket_items_.data() + bucket_first_[b + 1]};
+}
+
+std::size_t CoverageField::memory_bytes() const {
+  std::size_t bytes = stations_.capacity() * sizeof(BaseStation);
+  for (const BaseStation& s : stations_) {
+    // A string's text lives in the object up to its small-string capacity, on the heap beyond.
+    if (s.id.capacity() > std::string().capacity()) bytes += s.id.capacity() + 1;
+  }
+  bytes += positions_m_.capacity() * sizeof(Eigen::Vector3d);
+  bytes += (snr_gain_m2_.capacity() + reach2_m2_.capacity() + max_budget_db_.capacity() +
+            reach_m_.capacity()) *
+           sizeof(double);
+  bytes +=
+      bucket_first_.capacity() * sizeof(std::uint32_t) + bucket_items_.capacity() * sizeof(int);
+  bytes +=
+      position_first_.capacity() * sizeof(std::uint32_t) + position_items_.capacity() * sizeof(int);
+  return bytes;
 }
 
 bool CoverageField::segment_in_one_ball(const Eigen::Vector3d& a_W,
@@ -354,9 +477,7 @@ bool CoverageField::segment_in_one_ball(const Eigen::Vector3d& a_W,
            (b_W - positions_m_[i]).squaredNorm() <= r2;
   };
   if (use_buckets_) {
-    const std::vector<int>* bucket = bucket_of(a_W);
-    if (!bucket) return false;
-    for (int i : *bucket) {
+    for (int i : bucket_of(a_W)) {
       if (inside_both(static_cast<std::size_t>(i))) return true;
     }
     return false;
@@ -372,9 +493,7 @@ bool CoverageField::covered(const Eigen::Vector3d& p_W) const {
   if (!paper_) return generic_covered(p_W);
   if (use_buckets_) {
     // SNR only: covered ⇔ max_i SNR_i ≥ S_min ⇔ some station's SNR ≥ S_min.
-    const std::vector<int>* bucket = bucket_of(p_W);
-    if (!bucket) return false;
-    for (int i : *bucket) {
+    for (int i : bucket_of(p_W)) {
       const auto k = static_cast<std::size_t>(i);
       if (snr_gain_m2_[k] / std::max((p_W - positions_m_[k]).squaredNorm(), 1.0) >=
           min_snr_linear_) {
@@ -435,9 +554,7 @@ bool CoverageField::generic_covered(const Eigen::Vector3d& p_W) const {
            threshold;
   };
   if (use_buckets_) {
-    const std::vector<int>* bucket = bucket_of(p_W);
-    if (!bucket) return false;
-    for (int i : *bucket) {
+    for (int i : bucket_of(p_W)) {
       if (covers(static_cast<std::size_t>(i))) return true;
     }
     return false;
@@ -493,6 +610,7 @@ double CoverageField::best_snr_db(const Eigen::Vector3d& p_W) const {
     }
     return linear_to_db(best_mw / noise_mw_);
   }
+  if (use_positions_ && p_W.allFinite()) return linear_to_db(best_snr_linear_near(p_W));
   double best = 0.0;
   for (std::size_t i = 0; i < positions_m_.size(); ++i) {
     best = std::max(best, snr_gain_m2_[i] / std::max((p_W - positions_m_[i]).squaredNorm(), 1.0));

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -173,6 +174,14 @@ class CoverageField {
   const std::vector<double>& reach_m() const { return reach_m_; }
   /// True when the bucket grid is in use (no SINR requirement, at least 16 stations, finite reach).
   bool prunes() const { return use_buckets_; }
+  /// Bytes the field holds (its copy of the stations with their ids, the per-station link
+  /// budgets, the bucket grid): about 250 bytes per station plus 4 bytes per bucket, for reports.
+  std::size_t memory_bytes() const;
+  /// Entries of the bucket grid (a station is listed in every bucket its reach overlaps: at most
+  /// 16, since a bucket is at least as wide as the largest reach); 0 without buckets.
+  std::size_t bucket_entries() const { return bucket_items_.size(); }
+  int buckets_x() const { return buckets_x_; }
+  int buckets_y() const { return buckets_y_; }
 
  private:
   std::vector<BaseStation> stations_;
@@ -197,12 +206,30 @@ class CoverageField {
   // ball reaches the point's column matter: a uniform 2D bucket grid lists, per bucket, the
   // stations whose ball overlaps it. Exact (the lists are conservative), and it makes a query
   // cost the few stations nearby instead of all of them (1 156 stations on an 80 km grid).
-  const std::vector<int>* bucket_of(const Eigen::Vector3d& p_W) const;
+  // The lists are stored back to back (bucket b holds bucket_items_[bucket_first_[b] ..
+  // bucket_first_[b + 1]), stations ascending): 4 bytes per entry and per bucket, no allocation
+  // per bucket (10^6 stations on a 1025 × 1025 grid).
+  std::span<const int> bucket_of(const Eigen::Vector3d& p_W) const;
   bool use_buckets_{false};
   double bucket_m_{1.0};
   Eigen::Vector2d bucket_origin_m_{0.0, 0.0};
   int buckets_x_{0}, buckets_y_{0};
-  std::vector<std::vector<int>> buckets_;
+  std::vector<std::uint32_t> bucket_first_;
+  std::vector<int> bucket_items_;
+
+  // best_snr_db of the paper's model at an uncovered point needs the best of all stations, not
+  // only those in reach: a second uniform grid, by station position (about one per cell, same
+  // back-to-back storage), searched in rings of growing distance until no farther station can
+  // beat the best found. The maximum is exact (the same value as the scan's, whatever the order).
+  void build_position_grid();
+  double best_snr_linear_near(const Eigen::Vector3d& p_W) const;
+  bool use_positions_{false};
+  double position_cell_m_{1.0};
+  Eigen::Vector2d position_origin_m_{0.0, 0.0};
+  int positions_x_{0}, positions_y_{0};
+  double max_snr_gain_m2_{0.0};
+  std::vector<std::uint32_t> position_first_;
+  std::vector<int> position_items_;
 };
 
 }  // namespace uavplan::channel

@@ -40,4 +40,10 @@ bool Mission::is_no_fly_cell(const geometry::MacroCell& c) const {
   return std::find(no_fly_cells.begin(), no_fly_cells.end(), c) != no_fly_cells.end();
 }
 
+bool large_mission(const Mission& m) {
+  constexpr std::size_t kOldMaxStations = 11'000;
+  constexpr std::size_t kLargeCells = 250'000;
+  return m.base_stations.size() > kOldMaxStations || m.grid.macro_count() > kLargeCells;
+}
+
 }  // namespace uavplan::mission

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace uavplan::channel;
@@ -210,6 +211,61 @@ TEST(CoverageField, BucketedQueriesMatchTheFullScanWithManyStations) {
         s.position_m + Eigen::Vector3d(r * (1 - 1e-7), 0.0, 60.0 - s.position_m.z());
     EXPECT_TRUE(field.covered(in)) << s.id;
   }
+}
+
+TEST(CoverageField, BestSnrFromThePositionGridEqualsTheScan) {
+  // ≥ 16 stations: best_snr_db searches a grid by station position in rings. The oracle is the
+  // largest single-station field's answer (a field of one station scans): exactly equal, at
+  // covered and uncovered points, inside, between and far outside the stations, and on stations.
+  RadioParams radio;
+  radio.min_snr_db = 25.0;
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> xy(0.0, 30000.0), dbm(5.0, 35.0), cluster(-200, 200);
+  std::vector<BaseStation> st;
+  for (int i = 0; i < 300; ++i) {
+    const bool clustered = i % 4 == 0;  // a dense knot of stations among sparse ones
+    st.push_back({std::to_string(i),
+                  StationType::ground,
+                  {clustered ? 5000 + cluster(rng) : xy(rng),
+                   clustered ? 9000 + cluster(rng) : xy(rng), 25.0},
+                  i % 5 == 0 ? 20.0 : dbm(rng)});
+  }
+  std::vector<CoverageField> single;
+  for (const auto& s : st) single.emplace_back(std::vector<BaseStation>{s}, radio);
+  const CoverageField field(st, radio);
+  std::uniform_real_distribution<double> wide(-40000.0, 70000.0), z(0.0, 300.0);
+  int covered = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Eigen::Vector3d p(wide(rng), wide(rng), z(rng));
+    if (i % 10 == 0) p = st[static_cast<std::size_t>(i) % st.size()].position_m;
+    double expected = -std::numeric_limits<double>::infinity();
+    for (const auto& f : single) expected = std::max(expected, f.best_snr_db(p));
+    ASSERT_EQ(field.best_snr_db(p), expected) << p.transpose();
+    covered += field.covered(p) ? 1 : 0;
+  }
+  EXPECT_GT(covered, 30);
+  EXPECT_LT(covered, 2970);
+}
+
+TEST(CoverageField, MemoryPerStationIsBounded) {
+  // 20 000 stations over 400 km: a station is listed in at most 16 buckets (a bucket is as wide
+  // as the largest reach), and the field holds a few hundred bytes per station.
+  RadioParams radio;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> xy(0.0, 400000.0);
+  std::vector<BaseStation> st;
+  for (int i = 0; i < 20000; ++i) {
+    st.push_back({"LTE-262-1-4711-" + std::to_string(100000 + i),
+                  StationType::ground,
+                  {xy(rng), xy(rng), 25.0},
+                  20.0});
+  }
+  const CoverageField field(st, radio);
+  ASSERT_TRUE(field.prunes());
+  EXPECT_LE(field.bucket_entries(), 16u * st.size());
+  EXPECT_GE(field.bucket_entries(), st.size());
+  EXPECT_LT(field.memory_bytes(), 400u * st.size());
+  EXPECT_GT(field.memory_bytes(), sizeof(BaseStation) * st.size());
 }
 
 TEST(CoverageField, SegmentInOneBallAgreesWithBruteForce) {
