@@ -151,7 +151,7 @@ std::vector<Case> cases() {
                       {"cell_m", 10},
                       {"fine", {{"rows", 200}, {"cols", 200}, {"altitudes_m", {10, 20}}}}};
        }),
-       "/grid: expected at most 1000000000 fine voxels in total "
+       "/grid: expected at most 8000000000 fine voxels in total "
        "(rows·cols·fine.rows·fine.cols·altitudes), got 320000000000"},
       {"FineColsTooMany", mutate([](json& m) { m["grid"]["fine"]["cols"] = 201; }),
        "/grid/fine/cols: expected an integer in [1, 200], got 201"},
