@@ -39,6 +39,7 @@ CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
   CLI::App* sub = app.add_subcommand(
       "validate", "Check a mission file; print a summary (grid, stations, battery, coverage)");
   sub->add_option("MISSION", o.mission, "mission JSON file (SPEC \"Mission file\")")->required();
+  sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr (large missions only print it)");
   return sub;
 }
 

@@ -3,7 +3,9 @@
 // (SPEC --coarse-only accounting) and radio coverage per altitude (paper eq. 1 and the SNR test).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -55,18 +57,29 @@ void widen(std::optional<double>& lo, std::optional<double>& hi, double r) {
 
 }  // namespace
 
-CoverageSummary summarize_coverage(const mission::Mission& m) {
+CoverageSummary summarize_coverage(const mission::Mission& m, const CoverageProgress& progress) {
   const auto& g = m.grid;
   CoverageSummary summary;
   const channel::CoverageField field(m.base_stations, m.radio);
+  summary.field_bytes = field.memory_bytes();
+  summary.bucket_entries = field.bucket_entries();
 
   // Sample lattice: every fine-cell centre when samples × stations ≤ budget, else every k-th.
+  // A sample costs a look at every station, or, in a large mission whose field prunes, at its
+  // bucket's list (entries per bucket on average, at least 1).
   constexpr double kWorkBudget = 2e7;
   const long long nx_all = static_cast<long long>(g.cols) * g.fine_cols;
   const long long ny_all = static_cast<long long>(g.rows) * g.fine_rows;
+  summary.fine_x = nx_all;
+  summary.fine_y = ny_all;
+  double per_sample = static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()));
+  if (mission::large_mission(m) && field.prunes()) {
+    const double buckets = static_cast<double>(field.buckets_x()) * field.buckets_y();
+    per_sample = std::max(1.0, static_cast<double>(field.bucket_entries()) / buckets);
+  }
   const double per_axis =
-      std::sqrt(kWorkBudget / static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()) *
-                                                  std::max<std::size_t>(1, g.altitudes_m.size())));
+      std::sqrt(kWorkBudget /
+                (per_sample * static_cast<double>(std::max<std::size_t>(1, g.altitudes_m.size()))));
   const auto cap = std::max(16LL, static_cast<long long>(per_axis));
   const long long step_x = (nx_all + cap - 1) / cap;
   const long long step_y = (ny_all + cap - 1) / cap;
@@ -77,6 +90,7 @@ CoverageSummary summarize_coverage(const mission::Mission& m) {
   const double dy = g.fine_cell_y_m();
 
   for (const double h : g.altitudes_m) {
+    if (progress) progress(summary.levels.size(), g.altitudes_m.size());
     AltitudeCoverage a;
     a.altitude_m = h;
     for (const auto& s : m.base_stations) {
@@ -103,11 +117,25 @@ CoverageSummary summarize_coverage(const mission::Mission& m) {
         static_cast<double>(covered) / static_cast<double>(summary.samples_x * summary.samples_y);
     summary.levels.push_back(a);
   }
+  if (progress) progress(summary.levels.size(), g.altitudes_m.size());
   return summary;
 }
 
-int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream& /*err*/) {
+/// Bytes of the mission's station list: the BaseStation objects and the ids longer than the
+/// small-string buffer.
+std::size_t station_list_bytes(const mission::Mission& m) {
+  std::size_t bytes = m.base_stations.capacity() * sizeof(channel::BaseStation);
+  for (const auto& s : m.base_stations) {
+    if (s.id.capacity() > std::string().capacity()) bytes += s.id.capacity() + 1;
+  }
+  return bytes;
+}
+
+std::string mib(std::size_t bytes) { return num(static_cast<double>(bytes) / 1048576.0, 1); }
+
+int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
   const mission::Mission m = mission::read_mission(options.mission);
+  const bool large = mission::large_mission(m);
   const auto& g = m.grid;
   const auto& u = m.uav;
 
@@ -185,7 +213,27 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
   if (m.base_stations.empty()) {
     o << "coverage    no base stations: coverage is no constraint (SPEC)\n";
   } else {
-    const CoverageSummary cs = summarize_coverage(m);
+    CoverageProgress progress;
+    if (large && !options.quiet) {
+      // Large missions only (the others finish in well under a second and keep their output).
+      progress = [&err](std::size_t done, std::size_t total) {
+        const std::size_t bar = 25 * done / std::max<std::size_t>(total, 1);
+        err << "\ruavplan: coverage scan [" << std::string(bar, '#') << std::string(25 - bar, ' ')
+            << "] " << done << '/' << total << " altitudes" << (done == total ? "\n" : "")
+            << std::flush;
+      };
+    }
+    const CoverageSummary cs = summarize_coverage(m, progress);
+    if (large) {
+      // Memory per station (issue 12: bounded and reported), large missions only.
+      const double n = static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()));
+      const std::size_t list = station_list_bytes(m);
+      o << "memory      " << m.base_stations.size() << " base stations: " << mib(list)
+        << " MiB in the mission (" << num(static_cast<double>(list) / n, 0)
+        << " B/station), coverage field " << mib(cs.field_bytes) << " MiB ("
+        << num(static_cast<double>(cs.field_bytes) / n, 0) << " B/station, "
+        << num(static_cast<double>(cs.bucket_entries) / n, 2) << " bucket entries/station)\n";
+    }
     o << "coverage    altitude  ground radius (eq. 1)  aerial radius (eq. 1)  covered area\n";
     for (const auto& a : cs.levels) {
       std::ostringstream line;
@@ -200,6 +248,18 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     o << "            (covered area sampled at " << cs.samples_x << " x " << cs.samples_y
       << (cs.subsampled ? " regularly spaced fine-cell centres" : " fine-cell centres")
       << " per altitude; none = disc empty at that altitude)\n";
+    if (large && cs.subsampled) {
+      // Say how coarse the estimate is: the fraction of the fine-cell centres sampled.
+      const double share = static_cast<double>(cs.samples_x * cs.samples_y) /
+                           (static_cast<double>(cs.fine_x) * static_cast<double>(cs.fine_y));
+      o << "            (a sample: " << cs.samples_x * cs.samples_y << " of " << cs.fine_x << " x "
+        << cs.fine_y << " fine-cell centres, " << val(100.0 * share) << " %; every point is within "
+        << val(0.5 * std::hypot(static_cast<double>((cs.fine_x + cs.samples_x - 1) / cs.samples_x) *
+                                    g.fine_cell_x_m(),
+                                static_cast<double>((cs.fine_y + cs.samples_y - 1) / cs.samples_y) *
+                                    g.fine_cell_y_m()))
+        << " m of a sample)\n";
+    }
     if (m.radio.model != channel::RadioModel::free_space || antennas) {
       o << "            (the radii are eq. 1's free-space, isotropic discs; the covered area is "
            "the "

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -116,15 +117,29 @@ struct MapOverlay {
     for (const detail::ContourSegment& e : detail::marching_squares(r.covered, r.nx, r.ny)) {
       c.line(X(e.x0), Y(e.y0), X(e.x1), Y(e.y1));
     }
-    c.stroke(p.contour, 1.6 * std::max(1.0, s));
+    c.stroke(p.contour, (large() ? 0.8 : 1.6) * std::max(1.0, s));
+  }
+
+  /// A large mission (mission::large_mission): lines every `step` cells, at least ~25 px apart;
+  /// its cells, pads and stations are drawn as one filled path each, without outlines or ids.
+  bool large() const { return mission::large_mission(m); }
+  int grid_step() const {
+    if (!large()) return 1;
+    int step = 1;
+    for (int k : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000}) {
+      step = k;
+      if (k * m.grid.cell_m * scale >= 25.0 * std::max(s, 1.0)) break;
+    }
+    return step;
   }
 
   void macro_grid() const {
-    for (int row = 0; row <= m.grid.rows; ++row) {
+    const int step = grid_step();
+    for (int row = 0; row <= m.grid.rows; row += step) {
       const double yy = a.bottom - row * m.grid.cell_m * scale;
       c.line(a.left, yy, a.right, yy);
     }
-    for (int col = 0; col <= m.grid.cols; ++col) {
+    for (int col = 0; col <= m.grid.cols; col += step) {
       const double xx = a.left + col * m.grid.cell_m * scale;
       c.line(xx, a.top, xx, a.bottom);
     }
@@ -134,7 +149,14 @@ struct MapOverlay {
   /// No-fly cells (translucent red squares) and zones (translucent red discs), outlined.
   void no_fly() const {
     const Color nf = Color::of(p.no_fly);
-    for (const auto& cell : m.no_fly_cells) {
+    if (large()) {
+      const double sz = m.grid.cell_m * scale;
+      for (const auto& cell : m.no_fly_cells) {
+        c.rect(a.left + cell.col * sz, a.bottom - cell.row * sz - sz, sz, sz);
+      }
+      c.fill(nf.with_alpha(0.6));
+    }
+    for (const auto& cell : large() ? std::span<const geometry::MacroCell>{} : m.no_fly_cells) {
       const double sz = m.grid.cell_m * scale;
       c.rect(a.left + cell.col * m.grid.cell_m * scale,
              a.bottom - cell.row * m.grid.cell_m * scale - sz, sz, sz);
@@ -150,6 +172,15 @@ struct MapOverlay {
   void pads() const {
     std::vector<geometry::MacroCell> ps = m.power_stations;
     ps.push_back(m.start);
+    if (large()) {
+      const double r = std::max(1.0, 0.18 * m.grid.cell_m * scale);
+      for (const auto& cell : ps) {
+        const Eigen::Vector2d q = geometry::macro_center_W(m.grid, cell);
+        c.rect(x(q.x()) - r, y(q.y()) - r, 2 * r, 2 * r);
+      }
+      c.fill(Color::of(p.power_station));
+      ps.clear();
+    }
     for (const auto& cell : ps) {
       const Eigen::Vector2d q = geometry::macro_center_W(m.grid, cell);
       const double r = std::max(3.0, 0.18 * m.grid.cell_m * scale);
@@ -165,6 +196,17 @@ struct MapOverlay {
 
   /// Base stations: light triangles (ground) and purple diamonds (aerial) with their ids.
   void stations() const {
+    if (large()) {
+      // Dots of 2 px (one path), no ids: thousands of labels would overlap. More stations than
+      // one per 100 px² of map would only darken it: none then (the raster shows their reach).
+      const double map_px2 = (a.right - a.left) * (a.bottom - a.top);
+      if (static_cast<double>(m.base_stations.size()) > map_px2 / 100.0) return;
+      for (const auto& st : m.base_stations) {
+        c.rect(x(st.position_m.x()) - 1.0, y(st.position_m.y()) - 1.0, 2.0, 2.0);
+      }
+      c.fill(p.ink);
+      return;
+    }
     c.font(12.0 * s, true);
     for (const auto& st : m.base_stations) {
       const double xx = x(st.position_m.x()), yy = y(st.position_m.y());

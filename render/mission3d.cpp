@@ -3,8 +3,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <span>
 #include <stdexcept>
+#include <string>
 
 #include "geometry/world.hpp"
 #include "render/detail/canvas.hpp"
@@ -118,6 +121,53 @@ Rgb8 cell_color(const mission::Mission& m, const geometry::MacroCell& c, const P
   return p.regular;
 }
 
+/// 1, or for a large mission the step that draws at most kMaxStationsDrawn of its stations.
+std::size_t station_draw_step(const mission::Mission& m) {
+  constexpr std::size_t kMaxStationsDrawn = 1'000;
+  if (!mission::large_mission(m)) return 1;
+  return std::max<std::size_t>(
+      1, (m.base_stations.size() + kMaxStationsDrawn - 1) / kMaxStationsDrawn);
+}
+
+/// A large mission's ground: one quad per block × block cells, in the mean colour of its cells
+/// (kinds from per-cell flags, not the mission's lists).
+void add_ground_blocks(const mission::Mission& m, const Palette& p, int block, Scene& scene) {
+  const auto& g = m.grid;
+  std::vector<std::uint8_t> kind(g.macro_count(), 0);  // 0 regular, 1 power station, 2 no-fly
+  for (const auto& c : m.power_stations) kind[geometry::macro_index(g, c)] = 1;
+  for (const auto& c : m.no_fly_cells) kind[geometry::macro_index(g, c)] = 2;
+  const auto color_of = [&](int r, int c) {
+    const geometry::MacroCell mc{r, c};
+    if (mc == m.start) return p.start;
+    if (mc == m.destination) return p.destination;
+    const std::uint8_t k = kind[geometry::macro_index(g, mc)];
+    return k == 2 ? p.no_fly : k == 1 ? p.power_station : p.regular;
+  };
+  const auto cm = static_cast<float>(g.cell_m);
+  for (int r0 = 0; r0 < g.rows; r0 += block) {
+    for (int c0 = 0; c0 < g.cols; c0 += block) {
+      const int r1 = std::min(g.rows, r0 + block), c1 = std::min(g.cols, c0 + block);
+      double sr = 0, sg = 0, sb = 0;
+      for (int r = r0; r < r1; ++r) {
+        for (int c = c0; c < c1; ++c) {
+          const Rgb8 col = color_of(r, c);
+          sr += col.r;
+          sg += col.g;
+          sb += col.b;
+        }
+      }
+      const double n = static_cast<double>((r1 - r0) * (c1 - c0));
+      const Rgb8 mean{static_cast<std::uint8_t>(std::lround(sr / n)),
+                      static_cast<std::uint8_t>(std::lround(sg / n)),
+                      static_cast<std::uint8_t>(std::lround(sb / n))};
+      const float x0 = static_cast<float>(c0) * cm, x1 = static_cast<float>(c1) * cm;
+      const float y0 = static_cast<float>(r0) * cm, y1 = static_cast<float>(r1) * cm;
+      scene.add_quad(scene.ground, {x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0},
+                     Rgba::of(mean));
+    }
+  }
+}
+
 Eigen::Vector3f model_point(const Eigen::Vector3d& p_W, double exaggeration) {
   return Eigen::Vector3f(static_cast<float>(p_W.x()), static_cast<float>(p_W.y()),
                          static_cast<float>(p_W.z() * exaggeration));
@@ -161,9 +211,12 @@ void add_coverage_layer(const mission::Mission& m, double altitude_m, double exa
       }
     }
   }
-  // Eq. 1 disc edge of every station at this altitude, cut where it leaves the area.
+  // Eq. 1 disc edge of every station at this altitude (of a large mission: of the stations
+  // drawn), cut where it leaves the area.
   const Rgba ring = Rgba::of(p.coverage, 0.9f);
-  for (const auto& s : m.base_stations) {
+  const std::size_t station_step = station_draw_step(m);
+  for (std::size_t si = 0; si < m.base_stations.size(); si += station_step) {
+    const auto& s = m.base_stations[si];
     const auto radius = channel::coverage_radius_m(s, altitude_m, m.radio);
     if (!radius) continue;
     detail::Strip strip;
@@ -192,24 +245,33 @@ Scene build_scene(const mission::Mission& m, const plan::Plan* plan, const Rende
   Scene scene;
   scene.background = Rgba::of(p.background);
 
-  // Ground: one tinted quad per macro cell, grid lines on top.
-  for (int r = 0; r < m.grid.rows; ++r) {
-    for (int c = 0; c < m.grid.cols; ++c) {
-      const Eigen::Vector2f o0 = geometry::macro_origin_W(m.grid, {r, c}).cast<float>();
-      const auto cm = static_cast<float>(m.grid.cell_m);
-      scene.add_quad(scene.ground, {o0.x(), o0.y(), 0}, {o0.x() + cm, o0.y(), 0},
-                     {o0.x() + cm, o0.y() + cm, 0}, {o0.x(), o0.y() + cm, 0},
-                     Rgba::of(cell_color(m, {r, c}, p)));
+  // Ground: one tinted quad per macro cell, grid lines on top. A large mission
+  // (mission::large_mission) is downsampled: one quad per block of k × k cells (at most 250
+  // blocks a side) in the blocks' mean colour, a grid line every 10 blocks.
+  const bool large = mission::large_mission(m);
+  const int block = large ? (std::max(m.grid.rows, m.grid.cols) + 249) / 250 : 1;
+  if (!large) {
+    for (int r = 0; r < m.grid.rows; ++r) {
+      for (int c = 0; c < m.grid.cols; ++c) {
+        const Eigen::Vector2f o0 = geometry::macro_origin_W(m.grid, {r, c}).cast<float>();
+        const auto cm = static_cast<float>(m.grid.cell_m);
+        scene.add_quad(scene.ground, {o0.x(), o0.y(), 0}, {o0.x() + cm, o0.y(), 0},
+                       {o0.x() + cm, o0.y() + cm, 0}, {o0.x(), o0.y() + cm, 0},
+                       Rgba::of(cell_color(m, {r, c}, p)));
+      }
     }
+  } else {
+    add_ground_blocks(m, p, block, scene);
   }
   const Rgba line = Rgba::of(p.grid_line);
   const auto W = static_cast<float>(m.grid.width_m()), H = static_cast<float>(m.grid.height_m());
-  for (int r = 0; r <= m.grid.rows; ++r) {
+  const int line_step = large ? 10 * block : 1;
+  for (int r = 0; r <= m.grid.rows; r += line_step) {
     const auto y = static_cast<float>(r * m.grid.cell_m);
     scene.ground_lines.push_back({{0, y, 0}, line});
     scene.ground_lines.push_back({{W, y, 0}, line});
   }
-  for (int c = 0; c <= m.grid.cols; ++c) {
+  for (int c = 0; c <= m.grid.cols; c += line_step) {
     const auto x = static_cast<float>(c * m.grid.cell_m);
     scene.ground_lines.push_back({{x, 0, 0}, line});
     scene.ground_lines.push_back({{x, H, 0}, line});
@@ -224,8 +286,12 @@ Scene build_scene(const mission::Mission& m, const plan::Plan* plan, const Rende
 
   // Base stations: ground ones as masts with a head, aerial ones as markers on a thin tether
   // line down to the ground (a height cue).
-  const auto mast_half = static_cast<float>(span_m / 320.0);
-  for (const auto& s : m.base_stations) {
+  // A large mission's masts are thinner: a thousand of them must not hide the ground.
+  const auto mast_half = static_cast<float>(span_m / (mission::large_mission(m) ? 1600.0 : 320.0));
+  // A large mission draws every k-th station only (at most kMaxStationsDrawn).
+  const std::size_t station_step = station_draw_step(m);
+  for (std::size_t si = 0; si < m.base_stations.size(); si += station_step) {
+    const auto& s = m.base_stations[si];
     const Eigen::Vector3f top = model_point(s.position_m, ex);
     if (s.type == channel::StationType::ground) {
       scene.add_box(scene.opaque, {top.x() - mast_half, top.y() - mast_half, 0},
@@ -318,9 +384,10 @@ void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* 
   const double fs = 14.0 * s;
   cairo_t* cr = c.cr();
 
-  // Station labels next to their markers.
+  // Station labels next to their markers (a large mission's thousands of ids: none).
   c.font(fs * 0.9, true);
-  for (const auto& st : m.base_stations) {
+  const bool large = mission::large_mission(m);
+  for (const auto& st : large ? std::span<const channel::BaseStation>{} : m.base_stations) {
     const Eigen::Vector3d head = st.position_m;
     if (const auto q = cam.project(head)) {
       c.set_color({0.1, 0.1, 0.1, 1});
@@ -380,6 +447,17 @@ void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* 
     std::snprintf(buf, sizeof buf, "covered at %.0f m", cov_alt);
     e.push_back(
         {buf, Color::of(p.coverage, 0.3), detail::LegendKind::patch, Color::of(p.coverage)});
+  }
+  if (large) {
+    // What the downsampling left out (mission::large_mission), as two lines of text.
+    const int block = (std::max(m.grid.rows, m.grid.cols) + 249) / 250;
+    const std::string tiles =
+        "downsampled: " + std::to_string(block) + " x " + std::to_string(block) + " cells a tile,";
+    const std::string shown =
+        "1 of " + std::to_string(station_draw_step(m)) + " stations drawn, no ids";
+    for (const std::string& t : {tiles, shown}) {
+      e.push_back({t, Color{1, 1, 1, 0}, detail::LegendKind::patch, Color{1, 1, 1, 0}});
+    }
   }
   const bool has_traj = plan != nullptr && plan->trajectory.size() >= 2;
   if (has_traj) {

@@ -1,6 +1,7 @@
 // The policy map (paper Fig. 2): render_policy_map and policy_map_cell_px.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -26,7 +27,9 @@ PixelBox policy_map_cell_px(const mission::Mission& m, const FigureOptions& o,
   const double left = 60.0 * s, top = 84.0 * s;
   const double avail_w = o.width_px - left - legend_w - 20.0 * s;
   const double avail_h = o.height_px - top - 30.0 * s;
-  const double cell = std::max(2.0, std::min(avail_w / m.grid.cols, avail_h / m.grid.rows));
+  // A large mission's map fits the figure (cells below 2 px; drawn as one raster, no letters).
+  const double fit = std::min(avail_w / m.grid.cols, avail_h / m.grid.rows);
+  const double cell = mission::large_mission(m) ? fit : std::max(2.0, fit);
   return {left + c.col * cell, top + c.row * cell, cell, cell};
 }
 
@@ -40,6 +43,7 @@ struct PolicyMap {
   const Palette& p;
   Canvas& c;
   double s, left, top, cell;
+  bool large;  ///< mission::large_mission: the raster drawing
   double cx(int col) const { return left + col * cell; }
   double cy(int row) const { return top + row * cell; }  // row 0 at the top, as in Fig. 2
   char letter(int r, int col) const {
@@ -50,6 +54,7 @@ struct PolicyMap {
   /// in the policy but not in the mission's no_fly_cells (no covered voxel, impassable at the
   /// fine level), shown apart from the paper's red cells.
   bool draw_cells() const {
+    if (large) return draw_cells_raster();
     const int rows = m.grid.rows, cols = m.grid.cols;
     bool any_impassable = false;
     for (int r = 0; r < rows; ++r) {
@@ -74,12 +79,53 @@ struct PolicyMap {
     return any_impassable;
   }
 
-  /// The route: its cells outlined, a line through their centres.
+  /// A large mission's cells: one pixel of an image per cell (scaled into the map box), kinds
+  /// from per-cell flags; no borders (they would be wider than the cells).
+  bool draw_cells_raster() const {
+    const int rows = m.grid.rows, cols = m.grid.cols;
+    std::vector<std::uint8_t> kind(m.grid.macro_count(), 0);  // 1 power station, 2 no-fly
+    for (const auto& mc : m.power_stations) kind[geometry::macro_index(m.grid, mc)] = 1;
+    kind[geometry::macro_index(m.grid, m.start)] = 1;
+    for (const auto& mc : m.no_fly_cells) kind[geometry::macro_index(m.grid, mc)] = 2;
+    const auto packed = [](const Rgb8& c8) {
+      return (static_cast<std::uint32_t>(c8.r) << 16) | (static_cast<std::uint32_t>(c8.g) << 8) |
+             c8.b;
+    };
+    bool any_impassable = false;
+    std::vector<std::uint32_t> rgb(kind.size());
+    for (int r = 0; r < rows; ++r) {
+      for (int col = 0; col < cols; ++col) {
+        const std::size_t k = static_cast<std::size_t>(r) * cols + col;
+        const geometry::MacroCell mc{r, col};
+        Rgb8 fill = kind[k] == 1 ? p.power_station : p.policy_cell;
+        if (kind[k] != 2 && mc != m.destination && !policy.empty() && letter(r, col) == 'X') {
+          fill = p.impassable;
+          any_impassable = true;
+        }
+        if (kind[k] == 2) fill = p.no_fly;
+        if (mc == m.destination) fill = p.destination;
+        rgb[k] = packed(fill);
+      }
+    }
+    c.image(rgb, cols, rows, cx(0), cy(0), cols * cell, rows * cell);
+    return any_impassable;
+  }
+
+  /// The route: its cells outlined, a line through their centres (a large mission: the line).
   void draw_route() const {
     if (route.empty()) return;
     cairo_t* cr = c.cr();
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    if (large) {
+      std::vector<detail::Point> centres;
+      for (const auto& st : route) {
+        centres.push_back({cx(st.cell.col) + 0.5 * cell, cy(st.cell.row) + 0.5 * cell});
+      }
+      c.polyline(centres);
+      c.stroke(p.route, 2.5 * std::max(s, 0.6));
+      return;
+    }
     for (const auto& st : route) {
       c.rect(cx(st.cell.col) + 1.5, cy(st.cell.row) + 1.5, cell - 3.0, cell - 3.0);
     }
@@ -94,7 +140,7 @@ struct PolicyMap {
 
   /// The policy letters; dark on the destination's gold, light elsewhere.
   void draw_letters() const {
-    if (policy.empty()) return;
+    if (policy.empty() || large) return;  // a large mission's cells are too small for letters
     c.font(std::min(0.48 * cell, 22.0 * std::max(s, 0.6)), true);
     for (int r = 0; r < m.grid.rows; ++r) {
       for (int col = 0; col < m.grid.cols; ++col) {
@@ -108,6 +154,19 @@ struct PolicyMap {
   /// Recharge stops (a light dot with a green rim in the cell's top-right corner) and the start
   /// (a thick dark frame).
   void draw_stops() const {
+    if (large) {
+      // Dots on the route line and a frame around the start, of a readable size.
+      const double r = 3.0 * std::max(s, 0.6);
+      for (const auto& st : route) {
+        if (!st.recharge) continue;
+        c.circle(cx(st.cell.col) + 0.5 * cell, cy(st.cell.row) + 0.5 * cell, r);
+        c.fill_and_stroke(p.paper, p.recharge_edge, 1.0);
+      }
+      c.rect(cx(m.start.col) + 0.5 * cell - 2 * r, cy(m.start.row) + 0.5 * cell - 2 * r, 4 * r,
+             4 * r);
+      c.stroke(p.ink, 2.0);
+      return;
+    }
     for (const auto& st : route) {
       if (!st.recharge) continue;
       c.circle(cx(st.cell.col) + 0.8 * cell, cy(st.cell.row) + 0.2 * cell,
@@ -121,7 +180,14 @@ struct PolicyMap {
   /// Row and column indices with their axis names.
   void draw_indices() const {
     const int rows = m.grid.rows, cols = m.grid.cols;
-    const int step = rows > 30 || cols > 30 ? 5 : 1;
+    int step = rows > 30 || cols > 30 ? 5 : 1;
+    if (large) {
+      // Labels at least ~50 px apart: a 1-2-5 step of cells.
+      for (int k : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000}) {
+        step = k;
+        if (k * cell >= 50.0 * s) break;
+      }
+    }
     c.font(std::clamp(0.38 * cell, 8.0, 14.0 * s));
     c.set_color(p.text);
     for (int col = 0; col < cols; col += step) {
@@ -161,6 +227,17 @@ struct PolicyMap {
     c.font(12.0 * s);
     c.set_color(p.text);
     double ty = top + lh + 20.0 * s;
+    if (large) {
+      // Say what was left out, and why.
+      const std::string size = std::to_string(m.grid.rows) + " x " + std::to_string(m.grid.cols);
+      for (const std::string& line :
+           {size + " cells, one pixel", std::string("each (scaled): letters,"),
+            std::string("cell borders omitted")}) {
+        c.text(line, lx, ty, 0.0, 0.5);
+        ty += 18.0 * s;
+      }
+      return;
+    }
     for (const char* line : {"letters: learned action", "U row−1   D row+1", "L col−1   R col+1",
                              "X no-fly   * destination"}) {
       c.text(line, lx, ty, 0.0, 0.5);
@@ -203,7 +280,8 @@ void render_policy_map(const mission::Mission& m, std::span<const std::string> p
   Canvas c(o.width_px, o.height_px);
   c.fill_background(o.palette.paper);
   const PixelBox b00 = policy_map_cell_px(m, o, {0, 0});
-  const PolicyMap map{m, policy, route, o.palette, c, s, b00.x, b00.y, b00.w};
+  const PolicyMap map{m, policy, route, o.palette, c,
+                      s, b00.x,  b00.y, b00.w,     mission::large_mission(m)};
   const bool any_impassable = map.draw_cells();
   map.draw_route();
   map.draw_letters();

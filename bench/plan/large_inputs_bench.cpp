@@ -3,7 +3,10 @@
 // coverage field over them holds, and what `verify` costs on a plan across a 1000 × 1000-cell
 // (800 km) mission, with the verifier's station index and with the per-sample scan it replaces.
 //
-//   bench_large_inputs [--stations 100000,1000000] [--grid 1000] [--scan-cells 20]
+//   bench_large_inputs [--stations 100000,1000000] [--grid 1000] [--scan-cells 20] [--write DIR]
+//
+// --write DIR writes the verify case's mission and plan as DIR/mission.json and DIR/plan.json
+// (for `uavplan verify` and `uavplan render`) and exits.
 //
 // Every case runs in a child process (fork), so that its peak resident memory (wait4's
 // ru_maxrss) is its own; wall time is measured in the child. Stations are uniform random over
@@ -19,6 +22,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -34,6 +38,7 @@
 #include "channel/channel.hpp"
 #include "mission/geo.hpp"
 #include "mission/mission_io.hpp"
+#include "plan/plan_io.hpp"
 #include "plan/verify.hpp"
 
 namespace {
@@ -134,6 +139,8 @@ fs::path write_station_mission(const fs::path& dir, int grid, long n, bool csv) 
 std::string read_case(const fs::path& mission) {
   const auto t0 = Clock::now();
   const mission::Mission m = mission::read_mission(mission);
+  const auto bytes = m.station_files.empty() ? fs::file_size(mission)
+                                             : fs::file_size(m.station_files.front().path);
   const double read_s = seconds_since(t0);
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -144,10 +151,10 @@ std::string read_case(const fs::path& mission) {
   const double n = static_cast<double>(m.base_stations.size());
   return std::to_string(m.base_stations.size()) + " stations: read " + fixed(read_s, 2) +
          " s (peak RSS after the read " + fixed(rss_read_mib, 0) + " MiB, file " +
-         fixed(static_cast<double>(fs::file_size(mission)) / 1048576.0, 1) +
-         " MiB), coverage field " + fixed(field_s, 2) + " s, " +
-         fixed(static_cast<double>(field.memory_bytes()) / n, 0) + " B/station (" +
-         fixed(static_cast<double>(field.bucket_entries()) / n, 2) + " bucket entries/station)";
+         fixed(static_cast<double>(bytes) / 1048576.0, 1) + " MiB), coverage field " +
+         fixed(field_s, 2) + " s, " + fixed(static_cast<double>(field.memory_bytes()) / n, 0) +
+         " B/station (" + fixed(static_cast<double>(field.bucket_entries()) / n, 2) +
+         " bucket entries/station)";
 }
 
 /// The scale mission's lattice over grid × grid cells, no random cells, with power stations
@@ -163,19 +170,27 @@ mission::Mission verify_mission(const fs::path& dir, int grid, long extra) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, grid * 800.0);
   for (long i = 0; i < extra; ++i) {
+    std::string id(1, 'x');  // appended: GCC 12 warns falsely (-Wrestrict) on "x" + to_string
     m.base_stations.push_back(
-        {"x" + std::to_string(i), channel::StationType::ground, {u(rng), u(rng), 25.0}, 20.0});
+        {id.append(std::to_string(i)), channel::StationType::ground, {u(rng), u(rng), 25.0}, 20.0});
   }
   return m;
 }
 
-/// Route row 1 east from [1, 1] to [1, N − 2], then column N − 2 north to [N − 2, N − 2];
+/// Route row 1 east from [1, 1] to [1, C], then column C north to [N − 2, C] (C ≤ N − 2, near a
+/// lattice column);
 /// `cells` limits it (0: all). Waypoints at 40 m over every cell centre, recharges every 8.
 plan::Plan straight_plan(mission::Mission& m, int cells) {
   const int n = m.grid.rows;
+  // The northbound leg's column: the last one (≤ N − 2) whose centre lies within 400 m of a
+  // lattice column (x = 1500 + 3000·k m), so that the leg stays covered at 40 m.
+  int north = n - 2;
+  while (north > 2 && std::abs(std::fmod((north + 0.5) * 800.0, 3000.0) - 1500.0) > 400.0) {
+    --north;
+  }
   std::vector<geometry::MacroCell> route;
-  for (int c = 1; c <= n - 2; ++c) route.push_back({1, c});
-  for (int r = 2; r <= n - 2; ++r) route.push_back({r, n - 2});
+  for (int c = 1; c <= north; ++c) route.push_back({1, c});
+  for (int r = 2; r <= n - 2; ++r) route.push_back({r, north});
   if (cells > 0 && static_cast<int>(route.size()) > cells)
     route.resize(static_cast<std::size_t>(cells));
   m.destination = route.back();
@@ -222,6 +237,34 @@ plan::Plan straight_plan(mission::Mission& m, int cells) {
   return p;
 }
 
+/// The scale mission's text with the destination and power stations of m (straight_plan's).
+std::string mission_text(int grid, const mission::Mission& m) {
+  bench::ScaleSpec spec;
+  spec.n = grid;
+  spec.power_station_p = 0.0;
+  spec.no_fly_p = 0.0;
+  std::string j = bench::scale_mission_json(spec);
+  // Replaces the array value of `key` (from its '[' to the end of `closing`) by `value`.
+  const auto replace_array = [&j](const std::string& key, const std::string& closing,
+                                  const std::string& value) {
+    const std::size_t a = j.find("\"" + key + "\": [") + key.size() + 4;
+    const std::size_t b = j.find(closing, a) + closing.size();
+    j.replace(a, b - a, value);
+  };
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "[" + std::to_string(...).
+  const auto cell = [](const geometry::MacroCell& c) {
+    std::string t(1, '[');
+    return t.append(std::to_string(c.row)).append(", ").append(std::to_string(c.col)).append("]");
+  };
+  replace_array("destination", "]", cell(m.destination));
+  std::string ps(1, '[');
+  for (std::size_t i = 0; i < m.power_stations.size(); ++i) {
+    ps.append(i ? ", " : "").append(cell(m.power_stations[i]));
+  }
+  replace_array("power_stations", "]]", ps.append("]"));
+  return j;
+}
+
 std::string verify_case(const fs::path& dir, int grid, long extra, int cells, bool index) {
   mission::Mission m = verify_mission(dir, grid, extra);
   const plan::Plan p = straight_plan(m, cells);
@@ -248,6 +291,7 @@ std::vector<long> parse_list(const std::string& s) {
 int main(int argc, char** argv) {
   std::vector<long> counts = {100000, 1000000};
   int grid = 1000, scan_cells = 20;
+  std::string write_dir;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--stations") {
@@ -256,13 +300,28 @@ int main(int argc, char** argv) {
       grid = std::atoi(argv[i + 1]);
     } else if (a == "--scan-cells") {
       scan_cells = std::atoi(argv[i + 1]);
+    } else if (a == "--write") {
+      write_dir = argv[i + 1];
     } else {
-      std::cerr << "usage: bench_large_inputs [--stations N,...] [--grid N] [--scan-cells N]\n";
+      std::cerr << "usage: bench_large_inputs [--stations N,...] [--grid N] [--scan-cells N] "
+                   "[--write DIR]\n";
       return 2;
     }
   }
   const fs::path dir = fs::temp_directory_path() / ("uavplan-large-" + std::to_string(getpid()));
   fs::create_directories(dir);
+  if (!write_dir.empty()) {
+    // The lattice mission and its straight plan as files, for `uavplan verify` and `render`.
+    mission::Mission m = verify_mission(dir, grid, 0);
+    const plan::Plan p = straight_plan(m, 0);
+    fs::create_directories(write_dir);
+    std::ofstream(fs::path(write_dir) / "mission.json") << mission_text(grid, m);
+    plan::write_plan_atomic(p, fs::path(write_dir) / "plan.json");
+    std::printf("wrote %s/mission.json and plan.json (%zu cells, %zu waypoints)\n",
+                write_dir.c_str(), p.route.size(), p.trajectory.size());
+    fs::remove_all(dir);
+    return 0;
+  }
   std::printf("large inputs: %d x %d macro cells of 800 m (%.0f km square)\n", grid, grid,
               grid * 0.8);
   for (long n : counts) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -128,6 +129,69 @@ TEST(ValidateSummary, HugeGridIsSubsampledNotExhausted) {
   // One disc of 1.89 km in 1600 km × 1600 km: π·1889.3²/(1.6e6)² ≈ 4.4e-6 of the area.
   EXPECT_LT(s.levels[0].covered_fraction, 1e-4);
   EXPECT_GT(s.levels[0].covered_fraction, 0.0);
+}
+
+TEST(ValidateSummary, LargeMissionReportsMemorySamplingAndProgress) {
+  // 12 000 listed stations (above the reader's old limits: a "large" mission) on a 60 × 60 grid:
+  // validate prints the memory line, budgets the coverage lattice by the bucket lists, says how
+  // coarse its sample is, and shows progress on stderr unless --quiet. A small mission (the
+  // default) has neither line nor progress.
+  const TempDir dir;
+  const auto path = dir.path() / "large.json";
+  {
+    std::ofstream f(path);
+    f << R"({"name": "large", "grid": {"rows": 60, "cols": 60}, "start": [1, 1],
+             "destination": [58, 58], "base_stations": [)";
+    for (int i = 0; i < 12000; ++i) {
+      // A 120 × 100 lattice, 400 m × 480 m apart, over the 48 km square.
+      f << (i ? "," : "") << R"({"id": "s)" << i << R"(", "position_m": [)" << 200 + 400 * (i % 120)
+        << ", " << 240 + 480 * (i / 120) << ", 25]}";
+    }
+    f << "]}";
+  }
+  const CliResult r = validate(path.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nmemory      12000 base stations: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" B/station), coverage field "), std::string::npos) << r.out;
+  // 90 stations per bucket list on average (a 1.9 km reach over a 400 m lattice): subsampled,
+  // and the text says how coarse the sample is.
+  EXPECT_NE(r.out.find(" regularly spaced fine-cell centres per altitude"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(a sample: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" of 1200 x 1200 fine-cell centres, "), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("coverage scan [#########################] 5/5 altitudes"),
+            std::string::npos)
+      << r.err;
+  const CliResult q = uavplan::testing::run({"validate", "--quiet", path.string()});
+  EXPECT_EQ(q.out, r.out);
+  EXPECT_EQ(q.err, "");
+  const CliResult d = validate(kDefault);
+  EXPECT_EQ(d.out.find("memory "), std::string::npos);
+  EXPECT_EQ(d.err, "");
+}
+
+TEST(ValidateSummary, LargeMissionSampleSaysHowCoarseItIs) {
+  // 2000 × 2000 macro cells (large by area) with 100 stations: the lattice budget follows the
+  // bucket lists; the extra line gives the share of the fine-cell centres sampled and the
+  // largest distance from any point to a sample.
+  uavplan::mission::Mission m;
+  m.grid.rows = 2000;
+  m.grid.cols = 2000;
+  m.grid.altitudes_m = {60.0};
+  for (int i = 0; i < 100; ++i) {
+    m.base_stations.push_back({std::string("g").append(std::to_string(i)),
+                               uavplan::channel::StationType::ground,
+                               {8000.0 * (i % 10) + 400.0, 8000.0 * (i / 10) + 400.0, 25.0},
+                               20.0});
+  }
+  ASSERT_TRUE(uavplan::mission::large_mission(m));
+  const auto s = uavplan::app::summarize_coverage(m);
+  EXPECT_TRUE(s.subsampled);
+  EXPECT_EQ(s.fine_x, 40000);
+  EXPECT_GE(s.samples_x * s.samples_y, 4'000'000);  // > the all-stations budget's 200 x 200
+  EXPECT_LE(s.samples_x * s.samples_y, 20'000'000);
+  EXPECT_GT(s.levels[0].covered_fraction, 0.0);
+  EXPECT_LT(s.levels[0].covered_fraction, 1e-3);
 }
 
 }  // namespace

@@ -255,7 +255,7 @@ TEST(CoverageField, MemoryPerStationIsBounded) {
   std::uniform_real_distribution<double> xy(0.0, 400000.0);
   std::vector<BaseStation> st;
   for (int i = 0; i < 20000; ++i) {
-    st.push_back({"LTE-262-1-4711-" + std::to_string(100000 + i),
+    st.push_back({std::string("LTE-262-1-4711-").append(std::to_string(100000 + i)),
                   StationType::ground,
                   {xy(rng), xy(rng), 25.0},
                   20.0});

@@ -34,7 +34,7 @@ std::vector<channel::BaseStation> random_stations(std::mt19937_64& rng, int n, d
   const auto snap = [&](double v) { return step_m > 0 ? std::round(v / step_m) * step_m : v; };
   for (int i = 0; i < n; ++i) {
     channel::BaseStation b;
-    b.id = "s" + std::to_string(i);
+    b.id = std::string("s").append(std::to_string(i));
     if (i % 7 == 6 && !s.empty()) {
       const auto& e = s[static_cast<std::size_t>(i) / 2];
       b.position_m = e.position_m;
@@ -91,7 +91,7 @@ TEST(StationIndex, PointsFarOutsideTheStationsAndCoincidentStations) {
   std::vector<channel::BaseStation> s(40);
   for (int i = 0; i < 40; ++i) {
     // Ten positions, each four times with equal power: every query is a four-way tie.
-    s[static_cast<std::size_t>(i)] = {"t" + std::to_string(i),
+    s[static_cast<std::size_t>(i)] = {std::string("t").append(std::to_string(i)),
                                       channel::StationType::ground,
                                       {1000.0 * (i % 10), 500.0 * (i % 3 == 0), 25.0},
                                       20.0};

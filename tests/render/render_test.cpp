@@ -362,6 +362,43 @@ TEST_F(RenderTest, PolicyMapCellsHaveTheirColours) {
   EXPECT_GT(white, 3);
 }
 
+TEST_F(RenderTest, LargePolicyMapIsOneRasterThatFits) {
+  // 600 × 600 cells (mission::large_mission): one pixel per cell scaled into the map box, no
+  // 2 px floor, so the whole grid fits; kinds come from the cell lists. Blocks of 50 × 50 no-fly
+  // and power-station cells are a few pixels wide: their centres show their colours.
+  mission::Mission m;
+  m.name = "large";
+  m.grid.rows = 600;
+  m.grid.cols = 600;
+  m.start = {1, 1};
+  m.destination = {598, 598};
+  for (int r = 100; r < 150; ++r) {
+    for (int c = 200; c < 250; ++c) m.no_fly_cells.push_back({r, c});
+  }
+  for (int r = 300; r < 350; ++r) {
+    for (int c = 300; c < 350; ++c) m.power_stations.push_back({r, c});
+  }
+  ASSERT_TRUE(mission::large_mission(m));
+  FigureOptions o;
+  o.width_px = 900;
+  o.height_px = 700;
+  const fs::path f = dir_ / "policy-large.png";
+  render_policy_map(m, {}, {}, o, f);
+  const Png img(f);
+  ASSERT_TRUE(img.ok());
+  const PixelBox last = policy_map_cell_px(m, o, {599, 599});
+  EXPECT_LT(last.x + last.w, o.width_px);
+  EXPECT_LT(last.y + last.h, o.height_px);
+  const auto centre = [&](geometry::MacroCell c) {
+    const PixelBox b = policy_map_cell_px(m, o, c);
+    return img.at(Eigen::Vector2d(b.x + 0.5 * b.w, b.y + 0.5 * b.h));
+  };
+  const Palette pal;
+  EXPECT_TRUE(ColorNear(centre({125, 225}), pal.no_fly, 3));
+  EXPECT_TRUE(ColorNear(centre({325, 325}), pal.power_station, 3));
+  EXPECT_TRUE(ColorNear(centre({450, 100}), pal.policy_cell, 3));
+}
+
 TEST_F(RenderTest, PolicyMapRejectsWrongShape) {
   const auto m = tiny_mission();
   const std::vector<std::string> bad{"RRDD", "RRD"};
