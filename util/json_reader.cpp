@@ -7,7 +7,9 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "util/input_error.hpp"
 
@@ -115,8 +117,8 @@ std::string Range::text() const {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Parsing with duplicate-key detection and a nesting limit, through nlohmann's parser callback:
-// the frames follow the document so that every failure has the pointer of where it happened.
+// Parsing with duplicate-key detection and a nesting limit, through a SAX pass whose frames follow
+// the document so that every failure has the pointer of where it happened.
 
 namespace {
 
@@ -133,77 +135,111 @@ std::string pointer_of(const std::vector<Frame>& frames) {
   return p;
 }
 
+/// The checks of parse_json_strict as a SAX handler: nlohmann's parser callback (parse with a
+/// callback) rescans the enclosing array for discarded values at every object's end, which is
+/// quadratic in an array of objects (10^5 base stations: minutes). A first pass through this
+/// handler sees the same events in the same order and fails at the same place with the same
+/// message; the document is then parsed without a callback.
+class StrictSax : public json::json_sax_t {
+ public:
+  StrictSax(const JsonReader& r, int max_depth) : r_(r), max_depth_(max_depth) {}
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(json::number_integer_t) override { return value(); }
+  bool number_unsigned(json::number_unsigned_t) override { return value(); }
+  bool number_float(json::number_float_t, const json::string_t&) override { return value(); }
+  bool string(json::string_t&) override { return value(); }
+  bool binary(json::binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return start(true); }
+  bool start_array(std::size_t) override { return start(false); }
+  bool end_object() override { return end(); }
+  bool end_array() override { return end(); }
+  bool key(json::string_t& key) override {
+    Frame& f = frames_.back();
+    f.token = escape_pointer_token(key);
+    if (!f.keys.insert(key).second) {
+      r_.fail(pointer_of(frames_), "expected each field once, got \"" + key + "\" twice");
+    }
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const json::exception& ex) override {
+    if (const auto* e = dynamic_cast<const json::parse_error*>(&ex)) {
+      // what() = "[json.exception.parse_error.101] parse error at line 1, column 5: ...".
+      std::string what = e->what();
+      if (const auto pos = what.find("] ");
+          what.starts_with("[json.exception") && pos != std::string::npos) {
+        what = what.substr(pos + 2);
+      }
+      r_.fail("", "not valid JSON: " + what + " (byte " + std::to_string(e->byte) + ")");
+    }
+    if (dynamic_cast<const json::out_of_range*>(&ex) != nullptr) {
+      // nlohmann refuses numbers beyond a double's range (406 "number overflow parsing
+      // '1e400'") while lexing them: the frames still say where the value was (an array
+      // element not counted).
+      begin_element();
+      const std::string p = pointer_of(frames_);
+      std::string what = ex.what();
+      std::string literal = "a number outside the range of a double";
+      if (const auto q0 = what.find('\''), q1 = what.rfind('\'');
+          q0 != std::string::npos && q1 > q0) {
+        literal = what.substr(q0 + 1, q1 - q0 - 1);
+      }
+      r_.fail(
+          p, "expected a finite number (magnitude at most 1.7976931348623157e308), got " + literal);
+    }
+    r_.fail("", std::string("not valid JSON: ") + ex.what());
+    return false;
+  }
+
+ private:
+  // An element starts inside an array: give it the next index.
+  void begin_element() {
+    if (!frames_.empty() && !frames_.back().object) {
+      frames_.back().token = std::to_string(frames_.back().count++);
+    }
+  }
+  bool value() {
+    begin_element();
+    return true;
+  }
+  bool start(bool object) {
+    begin_element();
+    if (frames_.size() >= static_cast<std::size_t>(max_depth_)) {
+      r_.fail(pointer_of(frames_), "expected at most " + std::to_string(max_depth_) +
+                                       " levels of nested arrays/objects, got more");
+    }
+    Frame f;
+    f.object = object;
+    frames_.push_back(std::move(f));
+    return true;
+  }
+  bool end() {
+    frames_.pop_back();
+    return true;
+  }
+
+  const JsonReader& r_;
+  int max_depth_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 json parse_json_strict(std::string_view text, const std::string& file, int max_depth) {
   const JsonReader r(file);
-  std::vector<Frame> frames;
-  // An element starts inside an array: give it the next index.
-  auto begin_element = [&frames] {
-    if (!frames.empty() && !frames.back().object) {
-      frames.back().token = std::to_string(frames.back().count++);
-    }
-  };
-  json::parser_callback_t cb = [&](int /*depth*/, json::parse_event_t event, json& parsed) -> bool {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: {
-        begin_element();
-        if (frames.size() >= static_cast<std::size_t>(max_depth)) {
-          r.fail(pointer_of(frames), "expected at most " + std::to_string(max_depth) +
-                                         " levels of nested arrays/objects, got more");
-        }
-        Frame f;
-        f.object = event == json::parse_event_t::object_start;
-        frames.push_back(std::move(f));
-        break;
-      }
-      case json::parse_event_t::key: {
-        Frame& f = frames.back();
-        const auto& key = parsed.get_ref<const std::string&>();
-        f.token = escape_pointer_token(key);
-        if (!f.keys.insert(key).second) {
-          r.fail(pointer_of(frames), "expected each field once, got \"" + key + "\" twice");
-        }
-        break;
-      }
-      case json::parse_event_t::value:
-        begin_element();
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        frames.pop_back();
-        break;
-    }
-    return true;
-  };
+  // 1. The checks (duplicate keys, nesting, syntax, number range), failing where the text does.
+  StrictSax sax(r, max_depth);
+  json::sax_parse(text.begin(), text.end(), &sax, json::input_format_t::json, /*strict=*/true,
+                  /*ignore_comments=*/false);
+  // 2. The document: the same text, now known to be valid.
   try {
-    return json::parse(text.begin(), text.end(), cb, /*allow_exceptions=*/true,
+    return json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true,
                        /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
-    // what() = "[json.exception.parse_error.101] parse error at line 1, column 5: ...".
-    std::string what = e.what();
-    if (const auto pos = what.find("] ");
-        what.starts_with("[json.exception") && pos != std::string::npos) {
-      what = what.substr(pos + 2);
-    }
-    r.fail("", "not valid JSON: " + what + " (byte " + std::to_string(e.byte) + ")");
-  } catch (const json::out_of_range& e) {
-    // nlohmann refuses numbers beyond a double's range (406 "number overflow parsing '1e400'")
-    // while lexing them: the frames still say where the value was (an array element not counted).
-    begin_element();
-    const std::string p = pointer_of(frames);
-    std::string what = e.what();
-    std::string literal = "a number outside the range of a double";
-    if (const auto q0 = what.find('\''), q1 = what.rfind('\'');
-        q0 != std::string::npos && q1 > q0) {
-      literal = what.substr(q0 + 1, q1 - q0 - 1);
-    }
-    r.fail(p,
-           "expected a finite number (magnitude at most 1.7976931348623157e308), got " + literal);
   } catch (const json::exception& e) {
     r.fail("", std::string("not valid JSON: ") + e.what());
   }
+  return json();  // not reached: fail throws
 }
 
 // ---------------------------------------------------------------------------------------------
