@@ -55,6 +55,12 @@ CLI::App* add_plan(CLI::App& app, PlanOptions& o) {
                   "coarse method: paper | energy | exact (default: the mission's)");
   sub->add_option("--fine", o.fine, "fine method: q | exact (default: the mission's)");
   sub->add_flag("--coarse-only", o.coarse_only, "plan the coarse level alone (no trajectory)");
+  sub->add_option("--policy", o.policy,
+                  "full: the Fig. 2 policy from every cell (every cell's fine level built up "
+                  "front) | route: no whole-grid policy, fine level built along the search "
+                  "(default: full up to 2500 cells, route above)");
+  sub->add_flag("--eager", o.eager,
+                "build every cell's fine level up front even with --policy route (comparison)");
   sub->add_option("--threads", o.threads,
                   "worker threads (0 = all cores; the plan does not depend on it)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");

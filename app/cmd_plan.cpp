@@ -39,6 +39,17 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   }
   po.coarse_only = o.coarse_only;
   po.threads = o.threads;
+  if (o.policy) {
+    if (*o.policy == "full") {
+      po.policy = planner::PolicyScope::full;
+    } else if (*o.policy == "route") {
+      po.policy = planner::PolicyScope::route;
+    } else {
+      throw mission::InputError("--policy", "",
+                                "expected full or route, got \"" + *o.policy + "\"");
+    }
+  }
+  po.eager = o.eager;
   // Output folders are checked before the work, so that a typo does not cost a whole plan.
   if (o.output && o.output->has_parent_path() &&
       !std::filesystem::is_directory(o.output->parent_path())) {
@@ -87,6 +98,13 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (!o.quiet) {
     for (const auto& n : r.stats.notes) err << "uavplan: note: " << n << '\n';
+    if (const planner::LazyFineStats& z = r.stats.lazy; z.used) {
+      err << "uavplan: lazy fine level: " << z.cells_built << " of " << m.grid.macro_count()
+          << " cells built (" << z.cells_rebuilt << " rebuilt after eviction), "
+          << z.moves_evaluated << " moves evaluated, cache peak " << z.cache_peak_cells
+          << " cells / " << static_cast<double>(z.cache_peak_bytes) / (1024.0 * 1024.0)
+          << " MiB (capacity " << z.cache_capacity_cells << " cells)\n";
+    }
     err << "uavplan: " << (r.plan.feasible ? "feasible" : "INFEASIBLE") << " plan, "
         << r.plan.summary.coarse_steps << " macro moves, " << r.plan.summary.recharges
         << " recharges, " << r.plan.summary.time_s << " s, min battery "

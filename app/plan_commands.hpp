@@ -26,6 +26,8 @@ struct PlanOptions {
   bool coarse_only{false};
   unsigned threads{0};
   bool quiet{false};
+  std::optional<std::string> policy;  ///< full | route (none: auto, planner::PolicyScope)
+  bool eager{false};                  ///< build every cell's fine level up front
 };
 /// Plans; writes the plan (atomically) even when infeasible. 0 feasible, 1 infeasible.
 int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err);

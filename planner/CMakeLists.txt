@@ -1,4 +1,5 @@
-add_library(uavplan_planner coarse_adapter.cpp macro_costs.cpp planner.cpp refine.cpp replan.cpp
+add_library(uavplan_planner coarse_adapter.cpp lazy_world.cpp macro_costs.cpp planner.cpp refine.cpp
+                            replan.cpp
                             trajectory.cpp)
 add_library(uavplan::planner ALIAS uavplan_planner)
 target_include_directories(uavplan_planner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -33,31 +33,11 @@ void mark_unusable_cells(const FineWorld& fw, const mission::Mission& m, coarse:
   int uncovered_count = 0;
   for (std::size_t i = 0; i < fw.maps.size(); ++i) {
     const MacroCell c = geometry::macro_from_index(g, i);
-    const coarse::Cell cc = to_coarse(c);
     if (m.is_no_fly_cell(c)) continue;
     const bool air_cell = fw.air && c == fw.air->cell;
-    if (fw.fields[i].hub.empty() && !endpoint(m, c) && !air_cell) {
-      map.set_kind(cc, coarse::CellKind::no_fly);
-      const bool coverage_only = std::all_of(fw.maps[i].reasons.begin(), fw.maps[i].reasons.end(),
-                                             [](std::uint8_t r) { return r == fine::kUncovered; });
-      if (coverage_only) {
-        ++uncovered_count;
-        if (!uncovered_list.empty()) uncovered_list += ' ';
-        uncovered_list += geometry::to_string(c);
-      } else {
-        notes.push_back("cell " + geometry::to_string(c) +
-                        " is impassable: " + fine::summary(fw.maps[i]));
-      }
-      continue;
-    }
-    if (map.is_power_station(cc) && c != m.start && fw.fields[i].pad_free.empty()) {
-      map.set_kind(cc, coarse::CellKind::regular);
-      notes.push_back("power station " + geometry::to_string(c) + " is unusable: " +
-                      (m.uav.land_to_recharge
-                           ? "no landing to recharge is possible on its pad (blocked or "
-                             "uncovered from the first altitude to the ground)"
-                           : "every voxel over its pad is no-fly"));
-    }
+    const CellVerdict v =
+        fine_verdict(fw.maps[i], fw.fields[i], m, air_cell, map.is_power_station(to_coarse(c)));
+    apply_verdict(v, fw.maps[i], m, map, notes, &uncovered_list, &uncovered_count);
   }
   if (uncovered_count > 0) {
     notes.insert(
@@ -67,20 +47,65 @@ void mark_unusable_cells(const FineWorld& fw, const mission::Mission& m, coarse:
   }
 }
 
-// The least hub → face → neighbour's hub energy of the move c → n across `face`, with its time;
-// +inf energy when no entrance connects the two hubs.
-std::pair<double, double> macro_move_cost(const FineWorld& fw, const mission::UavParams& uav,
-                                          const MacroCell& c, Move face) {
-  const GridSpec& g = fw.grid;
-  const MacroCell n = geometry::neighbour(c, face);
-  const CellFields& fc = fw.fields_of(c);
-  const CellFields& fn = fw.fields_of(n);
-  const bool air_cell = fw.air && c == fw.air->cell;
-  const bool from_ok = air_cell ? !fc.from_hub.empty() : !fc.hub.empty();
+}  // namespace
+
+CellVerdict fine_verdict(const fine::FineVoxelMap& map, const CellFields& f,
+                         const mission::Mission& m, bool air_cell, bool power_station) {
+  const MacroCell c = map.cell;
+  if (f.hub.empty() && !endpoint(m, c) && !air_cell) {
+    const bool coverage_only = std::all_of(map.reasons.begin(), map.reasons.end(),
+                                           [](std::uint8_t r) { return r == fine::kUncovered; });
+    return coverage_only ? CellVerdict::no_fly_uncovered : CellVerdict::no_fly_blocked;
+  }
+  if (power_station && c != m.start && f.pad_free.empty()) return CellVerdict::pad_unusable;
+  return CellVerdict::keep;
+}
+
+void apply_verdict(CellVerdict v, const fine::FineVoxelMap& map, const mission::Mission& m,
+                   coarse::MacroMap& coarse_map, std::vector<std::string>& notes,
+                   std::string* uncovered_list, int* uncovered_count) {
+  const MacroCell c = map.cell;
+  const coarse::Cell cc = to_coarse(c);
+  switch (v) {
+    case CellVerdict::keep:
+      return;
+    case CellVerdict::no_fly_uncovered:
+      coarse_map.set_kind(cc, coarse::CellKind::no_fly);
+      if (uncovered_list != nullptr && uncovered_count != nullptr) {
+        ++*uncovered_count;
+        if (!uncovered_list->empty()) *uncovered_list += ' ';
+        *uncovered_list += geometry::to_string(c);
+      } else {
+        notes.push_back("cell " + geometry::to_string(c) +
+                        " is no-fly for the coarse level: no voxel is covered");
+      }
+      return;
+    case CellVerdict::no_fly_blocked:
+      coarse_map.set_kind(cc, coarse::CellKind::no_fly);
+      notes.push_back("cell " + geometry::to_string(c) + " is impassable: " + fine::summary(map));
+      return;
+    case CellVerdict::pad_unusable:
+      coarse_map.set_kind(cc, coarse::CellKind::regular);
+      notes.push_back("power station " + geometry::to_string(c) + " is unusable: " +
+                      (m.uav.land_to_recharge
+                           ? "no landing to recharge is possible on its pad (blocked or "
+                             "uncovered from the first altitude to the ground)"
+                           : "every voxel over its pad is no-fly"));
+      return;
+  }
+}
+
+std::pair<double, double> macro_move_cost(const GridSpec& g, const mission::UavParams& uav,
+                                          const fine::FineVoxelMap& map_c, const CellFields& fc,
+                                          bool c_is_air_cell, const fine::FineVoxelMap& map_n,
+                                          const CellFields& fn, Move face) {
+  const MacroCell& c = map_c.cell;
+  const MacroCell& n = map_n.cell;
+  const bool from_ok = c_is_air_cell ? !fc.from_hub.empty() : !fc.hub.empty();
   double best_e = kInf, best_t = kInf;
   if (!from_ok || fn.hub.empty()) return {best_e, best_t};
   const Move back = fine::opposite(face);  // the neighbour's face we arrive through
-  for (const fine::Entrance& e : fine::entrances(fw.map(c), fw.map(n), face)) {
+  for (const fine::Entrance& e : fine::entrances(map_c, map_n, face)) {
     const Eigen::Vector3d a = geometry::voxel_center_W(g, c, e.from);
     const Eigen::Vector3d b = geometry::voxel_center_W(g, n, e.to);
     const double en = fc.from_hub.energy_at(g, face, e.from) + mission::segment_energy(uav, a, b) +
@@ -94,7 +119,16 @@ std::pair<double, double> macro_move_cost(const FineWorld& fw, const mission::Ua
   return {best_e, best_t};
 }
 
-}  // namespace
+void set_move_cost(coarse::MacroMap& map, const MacroCell& c, Move face,
+                   std::pair<double, double> cost) {
+  const coarse::Move cm = to_coarse(face);
+  if (std::isfinite(cost.first)) {
+    map.set_energy(to_coarse(c), cm, cost.first);
+    map.set_time_s(to_coarse(c), cm, std::max(cost.second, kMinMoveTimeS));
+  } else {
+    map.set_open(to_coarse(c), cm, false);
+  }
+}
 
 std::vector<Voxel> hub_voxels(const fine::FineVoxelMap& map) {
   std::vector<Voxel> hub;
@@ -240,9 +274,12 @@ std::string no_air_entry_reason(const fine::FreeSpace& space, const AirborneStar
 }
 
 std::optional<std::string> pad_failure(const FineWorld& fw, const mission::Mission& m) {
-  const CellFields& start_f = fw.fields_of(m.start);
-  const CellFields& dest_f = fw.fields_of(m.destination);
-  if (!fw.air && (start_f.hub.empty() || !start_f.takeoff_ok)) {
+  return pad_failure(fw.fields_of(m.start), fw.fields_of(m.destination), fw.air.has_value(), m);
+}
+
+std::optional<std::string> pad_failure(const CellFields& start_f, const CellFields& dest_f,
+                                       bool airborne, const mission::Mission& m) {
+  if (!airborne && (start_f.hub.empty() || !start_f.takeoff_ok)) {
     return "no take-off is possible at the start pad " + geometry::to_string(m.start) +
            " (blocked or uncovered from the ground to the first altitude)";
   }
@@ -264,13 +301,11 @@ coarse::MacroMap derive_macro_map(const FineWorld& fw, const mission::Mission& m
     const MacroCell c = geometry::macro_from_index(g, i);
     for (coarse::Move cm : coarse::kAllMoves) {
       if (!geometry::contains(g, geometry::neighbour(c, to_geometry(cm)))) continue;
-      const auto [energy, time_s] = macro_move_cost(fw, m.uav, c, to_geometry(cm));
-      if (std::isfinite(energy)) {
-        map.set_energy(to_coarse(c), cm, energy);
-        map.set_time_s(to_coarse(c), cm, std::max(time_s, kMinMoveTimeS));
-      } else {
-        map.set_open(to_coarse(c), cm, false);
-      }
+      const MacroCell n = geometry::neighbour(c, to_geometry(cm));
+      const bool air_cell = fw.air && c == fw.air->cell;
+      set_move_cost(map, c, to_geometry(cm),
+                    macro_move_cost(g, m.uav, fw.map(c), fw.fields_of(c), air_cell, fw.map(n),
+                                    fw.fields_of(n), to_geometry(cm)));
     }
   }
   return map;

@@ -11,9 +11,12 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cassert>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coarse/macro_map.hpp"
@@ -74,19 +77,26 @@ struct CellFields {
   bool landing_ok{true};  ///< destination only
 };
 
-/// What the fine level knows about the whole grid, computed once per plan.
+/// What the fine level knows about the whole grid, computed once per plan (or, for the lazy
+/// planner, about the cells of one route: see `slot`).
 struct FineWorld {
   geometry::GridSpec grid;
-  std::vector<fine::FineVoxelMap> maps;  ///< macro_index order
+  std::vector<fine::FineVoxelMap> maps;  ///< macro_index order (sparse: slot order)
   std::vector<CellFields> fields;        ///< macro_index order (compute_hub_fields)
   std::optional<AirEntry> air;           ///< a mid-air start's entry (find_air_entry)
+  /// Empty: maps and fields hold every cell in macro_index order. Otherwise a sparse world (the
+  /// lazy planner's route cells): slot[macro_index] is the position of the cell's map and fields,
+  /// −1 for a cell that is not held (asking for it is a bug: asserted).
+  std::vector<std::int32_t> slot;
 
-  const fine::FineVoxelMap& map(const geometry::MacroCell& c) const {
-    return maps[geometry::macro_index(grid, c)];
+  std::size_t position(const geometry::MacroCell& c) const {
+    const std::size_t i = geometry::macro_index(grid, c);
+    if (slot.empty()) return i;
+    assert(slot[i] >= 0);
+    return static_cast<std::size_t>(slot[i]);
   }
-  const CellFields& fields_of(const geometry::MacroCell& c) const {
-    return fields[geometry::macro_index(grid, c)];
-  }
+  const fine::FineVoxelMap& map(const geometry::MacroCell& c) const { return maps[position(c)]; }
+  const CellFields& fields_of(const geometry::MacroCell& c) const { return fields[position(c)]; }
 };
 
 /// The hub of a macro cell: its free pad-column voxels (the paper's cell centre); where the whole
@@ -117,6 +127,35 @@ std::string no_air_entry_reason(const fine::FreeSpace& space, const AirborneStar
 /// Why no plan can begin or end: no take-off at the start pad (unless the UAV is in the air) or
 /// no landing at the destination pad; std::nullopt when both are possible.
 std::optional<std::string> pad_failure(const FineWorld& fw, const mission::Mission& m);
+/// The same from the start's and the destination's fields alone (the lazy planner).
+std::optional<std::string> pad_failure(const CellFields& start, const CellFields& destination,
+                                       bool airborne, const mission::Mission& m);
+
+/// What the fine level makes of a macro cell's kind (derive_macro_map's rule, cell by cell):
+/// a cell without a hub is no-fly (except the endpoints and the mid-air cell) — because no
+/// voxel is covered, or for other reasons —, a power station other than the start without a
+/// usable pad voxel is regular.
+enum class CellVerdict : std::uint8_t { keep, no_fly_uncovered, no_fly_blocked, pad_unusable };
+CellVerdict fine_verdict(const fine::FineVoxelMap& map, const CellFields& f,
+                         const mission::Mission& m, bool air_cell, bool power_station);
+/// Applies a verdict to the coarse map with its note. Coverage-only no-fly cells are collected
+/// in `uncovered_list` / `uncovered_count` when given (one note for all), else noted one by one.
+void apply_verdict(CellVerdict v, const fine::FineVoxelMap& map, const mission::Mission& m,
+                   coarse::MacroMap& coarse_map, std::vector<std::string>& notes,
+                   std::string* uncovered_list = nullptr, int* uncovered_count = nullptr);
+
+/// The least hub → face → neighbour's hub energy of the macro move from map_c's cell across
+/// `face` into its neighbour map_n's cell, with the time along it; +inf energy when no entrance
+/// connects the two hubs. `c_is_air_cell`: c is the mid-air start's cell (its costs begin at the
+/// entry voxel).
+std::pair<double, double> macro_move_cost(const geometry::GridSpec& g,
+                                          const mission::UavParams& uav,
+                                          const fine::FineVoxelMap& map_c, const CellFields& fc,
+                                          bool c_is_air_cell, const fine::FineVoxelMap& map_n,
+                                          const CellFields& fn, geometry::Move face);
+/// Writes a macro_move_cost into the coarse map: energy and time (at least 1e-9 s), or closed.
+void set_move_cost(coarse::MacroMap& map, const geometry::MacroCell& c, geometry::Move face,
+                   std::pair<double, double> cost);
 
 /// The coarse map of the mission priced by the fine level: the mission's kinds
 /// (mission_kinds_map); a cell without a hub becomes no-fly (except the endpoints and the mid-air

@@ -6,11 +6,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "coarse/lazy_exact.hpp"
 #include "fine/free_space.hpp"
 #include "fine/smoothing.hpp"
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "planner/coarse_adapter.hpp"
+#include "planner/lazy_world.hpp"
 #include "planner/macro_costs.hpp"
 #include "planner/refine.hpp"
 #include "planner/trajectory.hpp"
@@ -57,7 +59,11 @@ std::optional<MacroCell> airborne_cell(const mission::Mission& m, const PlannerO
 class TwoLevelPlanning {
  public:
   TwoLevelPlanning(const mission::Mission& m, const PlannerOptions& opt)
-      : m_(m), opt_(opt), air_cell_(airborne_cell(m, opt)), warm_(opt.coarse_warm_q) {
+      : m_(m),
+        opt_(opt),
+        air_cell_(airborne_cell(m, opt)),
+        warm_(opt.coarse_warm_q),
+        lazy_(plans_lazily(opt, m.grid)) {
     res_.plan = base_plan(m, opt);
     if (air_cell_) start_ = coarse::StartState{to_coarse(*air_cell_), opt.airborne->battery};
   }
@@ -67,12 +73,18 @@ class TwoLevelPlanning {
       plan_coarse_only();
       return std::move(res_);
     }
-    // fine world → macro costs → loop { coarse → refine → smooth → stitch → feedback }
-    if (!build_fine_world() || !derive_macro_costs()) return std::move(res_);
+    // fine world → macro costs → loop { coarse → refine → smooth → stitch → feedback }; the
+    // lazy planner builds the fine world along the coarse search instead (planner/lazy_world).
+    if (lazy_) {
+      if (!build_lazy_world()) return std::move(res_);
+    } else if (!build_fine_world() || !derive_macro_costs()) {
+      return std::move(res_);
+    }
     RouteRefiner refiner(fw_, m_.uav, opt_.fine_method, opt_.seed);
     for (int attempt = 0;; ++attempt) {
       if (!plan_coarse_route(attempt)) return std::move(res_);
       const RouteCells route = route_cells(res_.coarse.route);
+      if (lazy_) fw_ = lazy_world_->route_world(route.cells);  // the refiner reads fw_
       Refinement ref = refine(refiner, route);
       if (ref.failure != RefineFailure::none) {
         if (!close_blocked_move(ref, route, attempt)) return std::move(res_);
@@ -111,7 +123,7 @@ class TwoLevelPlanning {
   // the reason names the constraint (walled off vs a gap wider than the battery range).
   std::string infeasible_reason(const coarse::MacroMap& map, const coarse::Route& r) const {
     std::string why = r.reason.empty() ? "the coarse method found no feasible route" : r.reason;
-    if (opt_.coarse_method == mission::CoarseMethod::exact) return why;
+    if (opt_.coarse_method == mission::CoarseMethod::exact || lazy_) return why;
     coarse::CoarseParams ep = coarse_params_with({});
     ep.method = coarse::Method::exact;
     ep.exact_policy = false;
@@ -172,6 +184,61 @@ class TwoLevelPlanning {
     return true;
   }
 
+  // 1'. Lazy fine world: the bounds map and heuristic, the endpoints' cells (and a mid-air
+  //     start's entry); everything else is built when the coarse search pops one of its moves.
+  bool build_lazy_world() {
+    auto t0 = Clock::now();
+    progress("coarse bounds", 0.0);
+    space_.emplace(m_, fine::make_world(m_), fine::make_coverage(m_));
+    lazy_world_.emplace(m_, *space_, air_cell_.has_value(), opt_.lazy_cache_cells);
+    if (air_cell_ && !lazy_world_->set_air(*opt_.airborne, *air_cell_)) {
+      res_.plan.reason = no_air_entry_reason(*space_, *opt_.airborne, *air_cell_);
+      return false;
+    }
+    lazy_costs_.emplace(*lazy_world_, m_);
+    map_.emplace(lazy_costs_->bounds_map(opt_.threads));
+    heuristic_s_ = coarse::time_to_destination_s(*map_);
+    for (const MacroCell& c : {air_cell_.value_or(m_.start), m_.destination})
+      lazy_costs_->resolve(*map_, c);
+    const bool airborne = air_cell_.has_value();
+    const auto start_cell = lazy_world_->get(m_.start);
+    const auto dest_cell = lazy_world_->get(m_.destination);
+    fw_.air = lazy_world_->air();
+    if (auto why = pad_failure(start_cell->fields, dest_cell->fields, airborne, m_)) {
+      res_.plan.reason = std::move(*why);
+      finish_lazy_stats();
+      return false;
+    }
+    res_.stats.coarse_map_s = seconds_since(t0);
+    progress("coarse bounds", 1.0);
+    return true;
+  }
+
+  // 3a'. The lazy coarse search: exact by lazy A* on the bounds map. The energy learner learns
+  //      on the corridor that search evaluated (coarse_on_corridor).
+  void plan_coarse_lazily() {
+    const double build0 = lazy_world_->build_s();
+    const auto t0 = Clock::now();
+    const coarse::StartState from = start_.value_or(coarse::StartState{to_coarse(m_.start), 1.0});
+    coarse::LazyExactStats st;
+    coarse::CoarseResult cr;
+    cr.route = coarse::solve_exact_lazy(*map_, *lazy_costs_, heuristic_s_, from, &st);
+    res_.stats.lazy.labels_settled += st.labels_settled;
+    res_.coarse = std::move(cr);
+    for (std::string& n : lazy_costs_->take_notes()) res_.stats.notes.push_back(std::move(n));
+    const double built = lazy_world_->build_s() - build0;
+    res_.stats.voxel_maps_s += built;
+    res_.stats.coarse_s -= built;  // the caller adds the whole wall time of the search
+    (void)t0;
+    finish_lazy_stats();
+  }
+
+  void finish_lazy_stats() {
+    const std::int64_t settled = res_.stats.lazy.labels_settled;
+    res_.stats.lazy = lazy_world_->stats();
+    res_.stats.lazy.labels_settled = settled;
+  }
+
   // 2. Macro costs: the coarse map from the fine one.
   bool derive_macro_costs() {
     if (auto why = pad_failure(fw_, m_)) {
@@ -187,9 +254,16 @@ class TwoLevelPlanning {
   bool plan_coarse_route(int attempt) {
     const auto t0 = Clock::now();
     progress("coarse", 0.0);
-    const bool warm_energy = !warm_.empty() && opt_.coarse_method == mission::CoarseMethod::energy;
-    res_.coarse =
-        coarse::plan_coarse(*map_, coarse_params_with(warm_energy ? warm_ : std::vector<double>{}));
+    const bool warm_energy =
+        !lazy_ && !warm_.empty() && opt_.coarse_method == mission::CoarseMethod::energy;
+    if (lazy_) {
+      plan_coarse_lazily();
+    } else {
+      coarse::CoarseParams p = coarse_params_with(warm_energy ? warm_ : std::vector<double>{});
+      p.exact_policy = resolved_policy(opt_, m_.grid) == PolicyScope::full;
+      res_.coarse = coarse::plan_coarse(*map_, p);
+      if (resolved_policy(opt_, m_.grid) != PolicyScope::full) res_.coarse.policy.clear();
+    }
     res_.stats.coarse_episodes += res_.coarse.episodes_run;
     // A feedback re-plan changes a few moves of the map: the last table is a warm start too.
     if (warm_energy) warm_ = res_.coarse.q;
@@ -294,11 +368,38 @@ class TwoLevelPlanning {
   PlannerResult res_;
   std::optional<fine::FreeSpace> space_;
   FineWorld fw_;
-  std::optional<coarse::MacroMap> map_;  // from derive_macro_costs on
+  std::optional<coarse::MacroMap> map_;  // from derive_macro_costs on (lazy: the bounds map)
+  const bool lazy_;                      // plans_lazily: the fine level along the search
+  std::optional<LazyFineWorld> lazy_world_;
+  std::optional<LazyMacroCosts> lazy_costs_;
+  std::vector<double> heuristic_s_;  // lazy: consistent lower bound on the time to go
   Clock::time_point coarse_map_t0_;
 };
 
 }  // namespace
+
+const char* to_string(PolicyScope p) {
+  switch (p) {
+    case PolicyScope::automatic:
+      return "auto";
+    case PolicyScope::full:
+      return "full";
+    case PolicyScope::route:
+      return "route";
+  }
+  return "?";
+}
+
+PolicyScope resolved_policy(const PlannerOptions& o, const geometry::GridSpec& g) {
+  if (o.policy != PolicyScope::automatic) return o.policy;
+  return static_cast<double>(g.rows) * g.cols <= kAutoFullPolicyCells ? PolicyScope::full
+                                                                      : PolicyScope::route;
+}
+
+bool plans_lazily(const PlannerOptions& o, const geometry::GridSpec& g) {
+  return !o.eager && !o.coarse_only && resolved_policy(o, g) == PolicyScope::route &&
+         o.coarse_method != mission::CoarseMethod::paper;
+}
 
 PlannerOptions options_from_mission(const mission::Mission& m) {
   PlannerOptions o;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "coarse/coarse.hpp"
+#include "geometry/grid.hpp"
 #include "mission/mission.hpp"
 #include "plan/plan.hpp"
 
@@ -31,6 +33,42 @@ struct AirborneStart {
   Eigen::Vector3d position_m{0.0, 0.0, 0.0};  ///< world frame; its macro cell is the coarse start
   double battery{1.0};                        ///< full batteries, on leaving the point
   double t_s{0.0};                            ///< mission time on leaving the point
+};
+
+/// How much of the grid the plan's Fig. 2 policy covers, and so how much of the fine level is
+/// built (issue 12 §1; README "Cost model").
+enum class PolicyScope : std::uint8_t {
+  /// `full` on grids of at most kAutoFullPolicyCells cells, `route` above.
+  automatic,
+  /// The policy from every cell (SPEC `coarse.policy`, paper Fig. 2): every macro cell's voxel
+  /// map and hub fields are built up front (the eager planner), cost ∝ area.
+  full,
+  /// No whole-grid policy (`coarse.policy` empty): with the exact and energy coarse methods the
+  /// fine level is built lazily along the search (planner/lazy_world.hpp), cost ∝ the corridor
+  /// the search touches. The paper learner needs every cell and stays eager.
+  route,
+};
+/// "auto", "full", "route".
+const char* to_string(PolicyScope p);
+
+/// `automatic` means `full` up to this many macro cells (50 × 50: the eager plan takes seconds
+/// there; every mission of data/ and of the tests is below it, so their outputs are unchanged).
+inline constexpr int kAutoFullPolicyCells = 2500;
+/// Default bound of the lazy fine level's cache: 65 536 cells ≈ 1.1 GiB with the default
+/// 20 × 20 × 5 fine grid (≈ 17 KB a cell).
+inline constexpr std::size_t kDefaultLazyCacheCells = 65536;
+
+/// What the lazy fine level did (PlannerStats::lazy; all 0 for an eager plan).
+struct LazyFineStats {
+  bool used{false};
+  std::int64_t cells_built{0};    ///< voxel map + hub fields computed, rebuilds included
+  std::int64_t cells_rebuilt{0};  ///< of those, cells built again after eviction
+  std::int64_t cells_probed{0};   ///< pad-column probes for the lower bounds (every cell)
+  std::int64_t moves_evaluated{0};
+  std::int64_t labels_settled{0};  ///< coarse search, over all attempts
+  std::size_t cache_capacity_cells{0};
+  std::size_t cache_peak_cells{0};
+  std::size_t cache_peak_bytes{0};
 };
 
 /// How a plan is made. Defaults come from the mission (method, seed) when the CLI does not say.
@@ -55,7 +93,20 @@ struct PlannerOptions {
   /// (coarse::EnergyParams::warm_q). Coarse re-plans after feedback then warm-start from the
   /// previous attempt's table too. Empty = cold start (the behaviour of a fresh plan).
   std::vector<double> coarse_warm_q{};
+  /// `uavplan plan --policy`: see PolicyScope. The default keeps every plan of a grid up to
+  /// kAutoFullPolicyCells cells byte-identical to the eager planner's.
+  PolicyScope policy{PolicyScope::automatic};
+  /// `uavplan plan --eager`: build every macro cell's fine level up front even when the policy
+  /// scope is `route` (for comparison and the bench; the policy is then still left out).
+  bool eager{false};
+  /// Lazy fine level: at most this many cells' voxel maps and hub fields stay cached.
+  std::size_t lazy_cache_cells{kDefaultLazyCacheCells};
 };
+
+/// The policy scope `options` resolves to on grid `g` (automatic → full or route).
+PolicyScope resolved_policy(const PlannerOptions& options, const geometry::GridSpec& g);
+/// True when plan_mission builds the fine level lazily for these options and grid.
+bool plans_lazily(const PlannerOptions& options, const geometry::GridSpec& g);
 
 /// Options from the mission's own `coarse.method`, `fine.method` and `seed`.
 PlannerOptions options_from_mission(const mission::Mission& m);
@@ -73,6 +124,7 @@ struct PlannerStats {
   std::int64_t coarse_episodes{0};  ///< learner episodes over all coarse attempts
   double energy_before_smoothing{0.0};
   double energy_after_smoothing{0.0};
+  LazyFineStats lazy;              ///< the lazy fine level (lazy.used), else zeros
   std::vector<std::string> notes;  ///< cells made no-fly, stations unusable, re-plan causes
 };
 

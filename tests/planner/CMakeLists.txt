@@ -12,3 +12,6 @@ uavplan_add_test(test_replan SOURCES replan_test.cpp
 add_executable(write_random_missions write_random_missions.cpp)
 target_link_libraries(write_random_missions PRIVATE uavplan::mission uavplan::warnings)
 target_include_directories(write_random_missions PRIVATE ${PROJECT_SOURCE_DIR})
+# The lazy fine level and the lazy exact search against the eager planner.
+uavplan_add_test(test_planner_lazy SOURCES lazy_test.cpp
+                 LIBS uavplan::planner uavplan::fine uavplan::plan uavplan::mission)

@@ -1,0 +1,64 @@
+// coarse/lazy_exact — the exact solver (coarse/exact.hpp) with lazy edge evaluation, for maps
+// whose true move costs are expensive (the planner derives each one from two macro cells' voxel
+// maps and hub fields): lazy A* in the manner of Cohen, Phillips & Likhachev's lazy weighted A*
+// and Dellin & Srinivasa's LazySP. The map starts with LOWER BOUNDS (every move open with an
+// energy and a time that the true ones cannot undercut; every cell of the mission's kind, which
+// the true map can only narrow: a power station may turn regular, any cell no-fly). Relaxing a
+// label pushes each not-yet-evaluated move as a pending entry keyed by its bound; only when that
+// entry is popped is the move evaluated (LazyMoves::evaluate overwrites the bounds with the true
+// values) and relaxed for real. Since the bound key never exceeds the true key, the first label
+// settled at the destination is a minimum-time route of the TRUE map — what solve_exact_from
+// returns on the fully evaluated map — while only the moves the search pops are evaluated.
+//
+// External documentation: paper eqs. 3–5 (minimise T, e ≥ e_min, e(S) = E_max); issue 12 §1.
+// Units: seconds, full batteries.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "coarse/exact.hpp"
+#include "coarse/macro_map.hpp"
+
+namespace uavplan::coarse {
+
+/// The true values of a lazily priced map.
+class LazyMoves {
+ public:
+  virtual ~LazyMoves() = default;
+  /// True when the map already holds the true open flag, energy and time of the move and the
+  /// true kind of the cell it leads to.
+  virtual bool evaluated(Cell from, Move m) const = 0;
+  /// Writes them into `map`. Contract (what makes the search exact): the true energy and time
+  /// are ≥ the bounds the map held, and the target's kind only loses options (power_station →
+  /// regular → no_fly; the destination stays). `from`'s own kind is already the true one.
+  virtual void evaluate(MacroMap& map, Cell from, Move m) = 0;
+};
+
+/// Counters of one lazy solve.
+struct LazyExactStats {
+  std::int64_t labels_pushed{0};
+  std::int64_t labels_settled{0};
+  std::int64_t pending_pushed{0};   ///< moves queued at their bound
+  std::int64_t moves_evaluated{0};  ///< LazyMoves::evaluate calls
+};
+
+/// Keys are f = t + h rounded to this resolution: ties within it are broken toward the label
+/// that has flown longer (nearer the goal), so that on a map of equal moves the search runs
+/// straight at the destination instead of filling the rectangle of equal-f cells, and
+/// floating-point noise in sums of equal moves does not split true ties. The price is that the
+/// route's time may exceed the optimum by at most this much per move.
+inline constexpr double kLazyKeyResolutionS = 1e-9;
+
+/// Minimum-time route from `from` to the destination on the true map behind `map` (evaluated
+/// lazily through `moves`; `map` ends up holding the true values of every evaluated move).
+/// `h_s[cell]`: a lower bound on the time from the cell to the destination, consistent with the
+/// bounds (h[c] ≤ time_s(c, m) + h[neighbour(c, m)] for every open move, h[destination] = 0):
+/// time_to_destination_s(map) on the bounds map is. `from`'s kind must be the true one.
+/// Same rules, labels and reasons as solve_exact_from; an unreachable destination is diagnosed
+/// by a search that evaluates every move it needs (the component of `from`).
+/// Throws std::invalid_argument as solve_exact_from does, or when h_s has the wrong size.
+Route solve_exact_lazy(MacroMap& map, LazyMoves& moves, const std::vector<double>& h_s,
+                       StartState from, LazyExactStats* stats = nullptr);
+
+}  // namespace uavplan::coarse
