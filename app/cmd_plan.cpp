@@ -103,7 +103,9 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
           << " cells built (" << z.cells_rebuilt << " rebuilt after eviction), "
           << z.moves_evaluated << " moves evaluated, cache peak " << z.cache_peak_cells
           << " cells / " << static_cast<double>(z.cache_peak_bytes) / (1024.0 * 1024.0)
-          << " MiB (capacity " << z.cache_capacity_cells << " cells)\n";
+          << " MiB (capacity " << z.cache_capacity_cells
+          << " cells); coarse search: " << z.labels_settled << " labels settled, "
+          << z.labels_pushed << " queued, " << z.pending_pushed << " moves queued at their bound\n";
     }
     err << "uavplan: " << (r.plan.feasible ? "feasible" : "INFEASIBLE") << " plan, "
         << r.plan.summary.coarse_steps << " macro moves, " << r.plan.summary.recharges

@@ -218,25 +218,127 @@ class TwoLevelPlanning {
   //      on the corridor that search evaluated (coarse_on_corridor).
   void plan_coarse_lazily() {
     const double build0 = lazy_world_->build_s();
-    const auto t0 = Clock::now();
     const coarse::StartState from = start_.value_or(coarse::StartState{to_coarse(m_.start), 1.0});
     coarse::LazyExactStats st;
     coarse::CoarseResult cr;
     cr.route = coarse::solve_exact_lazy(*map_, *lazy_costs_, heuristic_s_, from, &st);
     res_.stats.lazy.labels_settled += st.labels_settled;
+    res_.stats.lazy.labels_pushed += st.labels_pushed;
+    res_.stats.lazy.pending_pushed += st.pending_pushed;
+    if (opt_.coarse_method == mission::CoarseMethod::energy) {
+      cr = learn_on_corridor(cr.route);
+      res_.stats.coarse_episodes += cr.episodes_run;
+    }
     res_.coarse = std::move(cr);
     for (std::string& n : lazy_costs_->take_notes()) res_.stats.notes.push_back(std::move(n));
     const double built = lazy_world_->build_s() - build0;
     res_.stats.voxel_maps_s += built;
     res_.stats.coarse_s -= built;  // the caller adds the whole wall time of the search
-    (void)t0;
     finish_lazy_stats();
   }
 
+  // The energy learner on the corridor: the cells the lazy exact search resolved, as a map of
+  // their bounding rectangle in which every other cell is no-fly and every move between two
+  // corridor cells has its true price (evaluated now where the search did not need it; both
+  // cells are built). The learner's state space is that rectangle × battery levels, not the
+  // grid's; its route is mapped back. `exact`: the lazy exact answer (an infeasible one ends
+  // here: outside the corridor there is nothing the learner could use).
+  coarse::CoarseResult learn_on_corridor(const coarse::Route& exact) {
+    coarse::CoarseResult out;
+    if (!exact.feasible) {
+      out.route = exact;
+      out.route.reason =
+          "energy (route policy, learning on the exact search's corridor): " + exact.reason;
+      return out;
+    }
+    const geometry::GridSpec& g = m_.grid;
+    int r0 = m_.start.row, r1 = m_.start.row, c0 = m_.start.col, c1 = m_.start.col;
+    for (std::size_t i = 0; i < g.macro_count(); ++i) {
+      const MacroCell c = geometry::macro_from_index(g, i);
+      if (!lazy_costs_->resolved(c)) continue;
+      r0 = std::min(r0, c.row), r1 = std::max(r1, c.row);
+      c0 = std::min(c0, c.col), c1 = std::max(c1, c.col);
+    }
+    const int rows = r1 - r0 + 1, cols = c1 - c0 + 1;
+    const auto local = [&](const MacroCell& c) { return coarse::Cell{c.row - r0, c.col - c0}; };
+    coarse::MacroMap sub(rows, cols);
+    sub.set_endpoints(local(m_.start), local(m_.destination));
+    sub.set_recharge_s(map_->recharge_s());
+    sub.set_min_battery(map_->min_battery());
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const MacroCell gc{r + r0, c + c0};
+        const coarse::Cell lc{r, c};
+        const bool in = lazy_costs_->resolved(gc);
+        if (lc != sub.start() && lc != sub.destination())
+          sub.set_kind(lc, in ? map_->kind(to_coarse(gc)) : coarse::CellKind::no_fly);
+        for (coarse::Move mv : coarse::kAllMoves) {
+          const MacroCell gn = geometry::neighbour(gc, to_geometry(mv));
+          if (!sub.contains(local(gn))) continue;
+          if (!in || !lazy_costs_->resolved(gn)) {
+            sub.set_open(lc, mv, false);
+            continue;
+          }
+          if (!lazy_costs_->evaluated(to_coarse(gc), mv))
+            lazy_costs_->evaluate(*map_, to_coarse(gc), mv);
+          const bool open = map_->open(to_coarse(gc), mv);
+          sub.set_open(lc, mv, open);
+          if (!open) continue;
+          sub.set_energy(lc, mv, map_->energy(to_coarse(gc), mv));
+          sub.set_time_s(lc, mv, map_->time_s(to_coarse(gc), mv));
+        }
+      }
+    }
+    coarse::CoarseParams p = coarse_params_with({});
+    if (start_) p.start = coarse::StartState{local(to_geometry(start_->cell)), start_->battery};
+    // The learner's table is states × 5 doubles: refuse a corridor whose table would not fit
+    // the bounded memory this mode promises (the exact method has no such table).
+    const double states = static_cast<double>(rows) * cols * (1.0 + 8.0 / exact_min_energy(sub));
+    if (states > kMaxCorridorStates) {
+      out.route.reason = "energy (route policy): the exact search's corridor spans " +
+                         std::to_string(rows) + " x " + std::to_string(cols) + " cells, about " +
+                         std::to_string(static_cast<long long>(states)) +
+                         " learner states (limit " +
+                         std::to_string(static_cast<long long>(kMaxCorridorStates)) +
+                         "); plan it with --coarse exact, or --policy full on a smaller area";
+      return out;
+    }
+    out = coarse::plan_coarse(sub, p);
+    for (coarse::RouteStep& step : out.route.steps) {
+      step.cell.row += r0;
+      step.cell.col += c0;
+    }
+    out.policy.clear();  // the corridor's letters are no Fig. 2 policy of the grid
+    out.q.clear();       // ... and its table no warm start for the grid
+    if (!out.route.feasible) {
+      out.route.reason =
+          "energy (route policy, learning on the exact search's corridor): " + out.route.reason +
+          "; the exact solver finds a route of " + std::to_string(exact.moves()) +
+          " moves (the learner missed it)";
+    }
+    return out;
+  }
+
+  // The least open move energy of a map (the energy learner's quantum is an eighth of it).
+  static double exact_min_energy(const coarse::MacroMap& map) {
+    double e = 1.0;
+    for (int i = 0; i < map.num_cells(); ++i) {
+      for (coarse::Move mv : coarse::kAllMoves) {
+        if (map.open(map.cell(i), mv)) e = std::min(e, map.energy(map.cell(i), mv));
+      }
+    }
+    return e;
+  }
+
+  /// Largest energy-learner state space a route-policy plan accepts (≈ 0.7 GB of Q table).
+  static constexpr double kMaxCorridorStates = 16.0 * 1024 * 1024;
+
   void finish_lazy_stats() {
-    const std::int64_t settled = res_.stats.lazy.labels_settled;
+    const LazyFineStats search = res_.stats.lazy;
     res_.stats.lazy = lazy_world_->stats();
-    res_.stats.lazy.labels_settled = settled;
+    res_.stats.lazy.labels_settled = search.labels_settled;
+    res_.stats.lazy.labels_pushed = search.labels_pushed;
+    res_.stats.lazy.pending_pushed = search.pending_pushed;
   }
 
   // 2. Macro costs: the coarse map from the fine one.

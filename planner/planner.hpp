@@ -66,6 +66,8 @@ struct LazyFineStats {
   std::int64_t cells_probed{0};   ///< pad-column probes for the lower bounds (every cell)
   std::int64_t moves_evaluated{0};
   std::int64_t labels_settled{0};  ///< coarse search, over all attempts
+  std::int64_t labels_pushed{0};   ///< ... and the labels and pending moves it queued
+  std::int64_t pending_pushed{0};
   std::size_t cache_capacity_cells{0};
   std::size_t cache_peak_cells{0};
   std::size_t cache_peak_bytes{0};

@@ -1,6 +1,6 @@
 // make_scale_mission — writes a scale mission (bench/planner/scale_mission.hpp) as a mission file.
 // Usage: make_scale_mission N [SEED] [-o FILE] [--coarse paper|energy|exact] [--ps P] [--no-fly P]
-//        [--lattice M]
+//        [--lattice M] [--tx-dbm P]
 // The same N and seed give the same file, byte for byte. Standard library only.
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
         s.power_station_p = std::stod(next());
       } else if (a == "--no-fly") {
         s.no_fly_p = std::stod(next());
+      } else if (a == "--tx-dbm") {
+        s.tx_power_dbm = std::stod(next());
       } else if (a == "--lattice") {
         s.lattice_m = std::stod(next());
       } else if (positional == 0) {
@@ -46,7 +48,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "make_scale_mission: " << e.what()
               << "\nusage: make_scale_mission N [SEED] [-o FILE] [--coarse METHOD] [--ps P] "
-                 "[--no-fly P] [--lattice M]\n";
+                 "[--no-fly P] [--lattice M] [--tx-dbm P]\n";
     return 2;
   }
   const std::string json = uavplan::bench::scale_mission_json(s);

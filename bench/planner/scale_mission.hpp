@@ -28,6 +28,7 @@ struct ScaleSpec {
   double power_station_p{0.06};        ///< probability that a cell is a power station
   double no_fly_p{0.04};               ///< probability that a cell is a no-fly cell
   std::string coarse_method{"exact"};  ///< the mission's coarse.method
+  double tx_power_dbm{20.0};           ///< every station's (20 dBm: the paper's)
 };
 
 /// Cells chosen by the seeded generator (row-major order).
@@ -102,7 +103,8 @@ inline std::string scale_mission_json(const ScaleSpec& s) {
     for (int c = 0; c < k; ++c) {
       j << ((r || c) ? ",\n    " : "\n    ") << "{ \"id\": \"g" << r << '-' << c
         << "\", \"type\": \"ground\", \"position_m\": [" << s.lattice_m / 2 + c * s.lattice_m
-        << ", " << s.lattice_m / 2 + r * s.lattice_m << ", 25], \"tx_power_dbm\": 20 }";
+        << ", " << s.lattice_m / 2 + r * s.lattice_m
+        << ", 25], \"tx_power_dbm\": " << s.tx_power_dbm << " }";
     }
   }
   j << "\n  ],\n  \"coarse\": { \"method\": \"" << s.coarse_method
