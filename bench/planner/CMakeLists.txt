@@ -4,3 +4,5 @@ uavplan_add_bench(bench_replan SOURCES replan_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
 # Scale missions (issue 12 §4): the generator as a tool, and the planning-cost bench over it.
 uavplan_add_bench(make_scale_mission SOURCES make_scale_mission.cpp LIBS)
+uavplan_add_bench(bench_scale SOURCES scale_bench.cpp
+                  LIBS uavplan::planner uavplan::plan uavplan::mission)
