@@ -291,9 +291,13 @@ class TwoLevelPlanning {
     }
     coarse::CoarseParams p = coarse_params_with({});
     if (start_) p.start = coarse::StartState{local(to_geometry(start_->cell)), start_->battery};
+    // The battery quantum: an eighth of the least move energy of the whole grid's BOUNDS (the
+    // eager learner's rule, coarse::EnergyModelParams::quantum, on a lower bound of the grid's
+    // least move): never coarser than the eager learner's, whatever the corridor holds.
+    if (p.energy.model.quantum <= 0.0) p.energy.model.quantum = exact_min_energy(*map_) / 8.0;
     // The learner's table is states × 5 doubles: refuse a corridor whose table would not fit
     // the bounded memory this mode promises (the exact method has no such table).
-    const double states = static_cast<double>(rows) * cols * (1.0 + 8.0 / exact_min_energy(sub));
+    const double states = static_cast<double>(rows) * cols * (1.0 + 1.0 / p.energy.model.quantum);
     if (states > kMaxCorridorStates) {
       out.route.reason = "energy (route policy): the exact search's corridor spans " +
                          std::to_string(rows) + " x " + std::to_string(cols) + " cells, about " +

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "coarse/exact.hpp"
@@ -15,6 +16,7 @@
 #include "fine/free_space.hpp"
 #include "mission/uav_model.hpp"
 #include "plan/plan_io.hpp"
+#include "plan/verify.hpp"
 #include "planner/coarse_adapter.hpp"
 #include "planner/lazy_world.hpp"
 #include "planner/macro_costs.hpp"
@@ -210,6 +212,45 @@ TEST(LazyPlan, SamePlanBytesAsTheEagerPlanner) {
   EXPECT_EQ(compared, 41);
   EXPECT_EQ(identical, 38);
   std::printf("lazy plans: %d of %d byte-identical to the eager planner's\n", identical, compared);
+}
+
+// The energy learner in route mode learns on the lazy exact search's corridor: it finds a route
+// exactly when the eager energy learner does and of the exact optimum's coarse time where no
+// feedback re-plan intervened (as the eager learner, README "Quality"), and the plan passes the
+// independent verifier.
+TEST(LazyPlan, EnergyLearnerOnTheCorridorFindsTheOptimum) {
+  int feasible = 0, optimal = 0;
+  const std::vector<mission::Mission> all = missions();
+  for (const mission::Mission& m : std::span(all).first(21)) {  // three plans each: keep it short
+    SCOPED_TRACE(m.name);
+    PlannerOptions o = options_from_mission(m);
+    o.coarse_method = mission::CoarseMethod::energy;
+    o.policy = PolicyScope::route;
+    o.threads = 2;
+    o.coarse_only = false;
+    const PlannerResult lazy = plan_mission(m, o);
+    o.eager = true;
+    const PlannerResult eager = plan_mission(m, o);
+    o.coarse_method = mission::CoarseMethod::exact;
+    const PlannerResult exact = plan_mission(m, o);
+    EXPECT_TRUE(lazy.stats.lazy.used);
+    // After feedback re-plans the two learners price different refined legs, and the energy
+    // model's rounding up (coarse/mdp.hpp) can then refuse a tight leg in one of them only.
+    if (lazy.stats.replans == 0 && eager.stats.replans == 0) {
+      EXPECT_EQ(lazy.plan.feasible, eager.plan.feasible) << lazy.plan.reason;
+    }
+    EXPECT_TRUE(lazy.plan.policy.empty());
+    if (!lazy.plan.feasible || !exact.plan.feasible) continue;
+    ++feasible;
+    EXPECT_TRUE(plan::verify_plan(m, lazy.plan).ok());
+    if (lazy.stats.replans == 0 && exact.stats.replans == 0) {
+      EXPECT_NEAR(lazy.coarse.route.time_s, exact.coarse.route.time_s, 1e-6);
+      ++optimal;
+    }
+  }
+  EXPECT_GT(feasible, 12);
+  std::printf("energy on the corridor: %d feasible, %d compared without re-plans\n", feasible,
+              optimal);
 }
 
 // A cache of two cells evicts and rebuilds along the search: the plan does not change.
