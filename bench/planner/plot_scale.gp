@@ -13,6 +13,7 @@ set grid
 set key top left
 set xlabel 'N (N x N macro cells of 800 m)'
 set xtics (20, 50, 100, 200, 500, 1000)
+set xrange [15:1300]
 set ylabel 'plan wall time per route move (ms)'
 set title 'Time per route move'
 plot csv using ($1):(strcol(4) eq 'lazy' ? $12 : 1/0) with points pt 7 ps 1.2 title 'lazy (--policy route)', \
@@ -21,6 +22,6 @@ plot csv using ($1):(strcol(4) eq 'lazy' ? $12 : 1/0) with points pt 7 ps 1.2 ti
 set ylabel 'macro cells'
 set title 'Cells built vs grid cells'
 plot csv using ($1):(strcol(4) eq 'lazy' ? $8 : 1/0) with points pt 7 ps 1.2 title 'built (lazy)', \
-     csv using ($1):(strcol(4) eq 'lazy' ? $2 : 1/0) with lines lw 2 title 'grid cells (eager builds all)', \
-     csv using ($1):(strcol(4) eq 'lazy' ? $7 : 1/0) with linespoints pt 6 title 'route moves'
+     csv using ($1):(strcol(4) eq 'lazy' ? $2 : 1/0) with points pt 4 ps 1.5 title 'grid cells (eager builds all)', \
+     csv using ($1):(strcol(4) eq 'lazy' ? $7 : 1/0) with points pt 6 ps 1.2 title 'route moves'
 unset multiplot
