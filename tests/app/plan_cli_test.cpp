@@ -246,3 +246,31 @@ TEST(PlanCli, ReplanOnAChangedMapAndVerifyBothHalves) {
   EXPECT_THAT(b.err, HasSubstr("/add_no_fly_zones/0"));
   EXPECT_FALSE(fs::exists(none));
 }
+
+// --policy route plans lazily (the stderr report, an empty Fig. 2 policy) and verifies;
+// --policy full is the default's output on a small grid; a bad value is exit 2 naming the flag.
+TEST(PlanCli, PolicyScopeRouteIsLazyFullIsTheDefault) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path def = dir.path() / "default.json", full = dir.path() / "full.json",
+                 route = dir.path() / "route.json";
+  ASSERT_EQ(run({"plan", mission.string(), "-o", def.string(), "-q"}).code, 0);
+  ASSERT_EQ(run({"plan", mission.string(), "-o", full.string(), "-q", "--policy", "full"}).code, 0);
+  EXPECT_EQ(slurp(def), slurp(full));
+  const CliResult r = run(
+      {"plan", mission.string(), "-o", route.string(), "--policy", "route", "--coarse", "exact"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("lazy fine level: "));
+  EXPECT_THAT(r.err, HasSubstr(" of 25 cells built"));
+  const auto j = nlohmann::json::parse(slurp(route));
+  EXPECT_TRUE(j.at("coarse").at("policy").empty());
+  EXPECT_EQ(run({"verify", mission.string(), route.string()}).code, 0);
+  const CliResult e =
+      run({"plan", mission.string(), "--policy", "route", "--eager", "-q", "--coarse", "exact"});
+  EXPECT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(e.out, slurp(route));  // the same route on this mission: the same bytes
+  const CliResult bad = run({"plan", mission.string(), "--policy", "all"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--policy"));
+  EXPECT_THAT(bad.err, HasSubstr("expected full or route"));
+}
