@@ -63,6 +63,8 @@ CLI::App* add_plan(CLI::App& app, PlanOptions& o) {
                 "build every cell's fine level up front even with --policy route (comparison)");
   sub->add_option("--threads", o.threads,
                   "worker threads (0 = all cores; the plan does not depend on it)");
+  sub->add_option("--save-state", o.save_state,
+                  "also write what `replan --state` needs (Q table, voxel maps; docs/replan.md)");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }
@@ -99,6 +101,9 @@ CLI::App* add_replan(CLI::App& app, ReplanCliOptions& o) {
   sub->add_option("--threads", o.threads,
                   "worker threads (0 = all cores; the plan does not depend on it)");
   sub->add_flag("--cold", o.cold, "do not warm-start the coarse learner (for comparison)");
+  sub->add_option("--state", o.state,
+                  "the state `plan --save-state` wrote for PLAN: no re-planning of the original "
+                  "mission, only the voxel maps the update touches are rebuilt");
   sub->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   return sub;
 }
@@ -164,7 +169,8 @@ CLI::App* add_export(CLI::App& app, ExportCliOptions& o) {
       "export", "Export a plan of a geo-referenced mission: QGroundControl legs or GeoJSON");
   sub->add_option("MISSION", o.mission, "mission JSON file with an origin")->required();
   sub->add_option("PLAN", o.plan, "plan JSON file")->required();
-  sub->add_option("--format", o.format, "qgc (DIR/leg-NN.plan) | geojson (DIR/plan.geojson)")
+  sub->add_option("--format", o.format,
+                  "qgc (DIR/leg-NN.plan) | geojson (DIR/plan.geojson) | octomap (DIR/route.bt)")
       ->required();
   sub->add_option("-o,--output", o.output_dir, "output folder")->required();
   return sub;

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,6 +27,9 @@
 #include "plan/plan.hpp"
 
 namespace uavplan::planner {
+
+struct FineWorld;    // planner/macro_costs.hpp
+struct ReusedWorld;  // planner/incremental_world.hpp
 
 /// A UAV already in the air (re-planning, planner/replan.hpp): where it is, its battery there and
 /// the mission time. The plan then starts at this point instead of the take-off.
@@ -103,11 +107,19 @@ struct PlannerOptions {
   bool eager{false};
   /// Lazy fine level: at most this many cells' voxel maps and hub fields stay cached.
   std::size_t lazy_cache_cells{kDefaultLazyCacheCells};
+  /// Incremental re-planning (planner/incremental_world.hpp): take the voxel maps and hub fields
+  /// of an earlier plan's fine world for every cell it does not mark for rebuilding, instead of
+  /// building them. The result is the same as without it when the marked cells include every
+  /// cell whose voxel map differs (planner/replan.hpp: touched_cells). Null: build every cell.
+  std::shared_ptr<const ReusedWorld> reuse_world{};
+  /// Return the fine world in PlannerResult::world (for a later incremental re-plan).
+  bool keep_world{false};
 };
 
 /// The policy scope `options` resolves to on grid `g` (automatic → full or route).
 PolicyScope resolved_policy(const PlannerOptions& options, const geometry::GridSpec& g);
-/// True when plan_mission builds the fine level lazily for these options and grid.
+/// True when plan_mission builds the fine level lazily for these options and grid (never with
+/// reuse_world or keep_world: incremental re-planning needs the whole fine world).
 bool plans_lazily(const PlannerOptions& options, const geometry::GridSpec& g);
 
 /// Options from the mission's own `coarse.method`, `fine.method` and `seed`.
@@ -128,6 +140,7 @@ struct PlannerStats {
   double energy_after_smoothing{0.0};
   LazyFineStats lazy;              ///< the lazy fine level (lazy.used), else zeros
   std::vector<std::string> notes;  ///< cells made no-fly, stations unusable, re-plan causes
+  std::size_t cells_built{0};      ///< voxel maps built (the others taken from reuse_world)
 };
 
 /// A plan with what produced it: the coarse answer (deltas for Fig. 3) and the map it ran on.
@@ -135,6 +148,9 @@ struct PlannerResult {
   plan::Plan plan;
   coarse::CoarseResult coarse;
   PlannerStats stats;
+  /// With PlannerOptions::keep_world: the fine world the plan was made on (voxel maps and hub
+  /// fields of every cell); null for coarse-only plans and plans that stopped before it.
+  std::shared_ptr<const FineWorld> world;
 };
 
 /// Plans the mission. Infeasible missions come back as plan.feasible = false with a reason naming
