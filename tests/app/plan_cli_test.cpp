@@ -249,6 +249,68 @@ TEST(PlanCli, ReplanOnAChangedMapAndVerifyBothHalves) {
   EXPECT_FALSE(fs::exists(none));
 }
 
+TEST(PlanCli, ReplanFromASavedStateGivesTheSameBytesAndRefusesAnotherPlan) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path update = dir.write(
+      "u.json",
+      R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
+  const fs::path plan = dir.path() / "plan.json", state = dir.path() / "plan.state";
+  const fs::path plain = dir.path() / "plain.json", plan2 = dir.path() / "plan2.json";
+  CliResult p = run({"plan", mission.string(), "--fine", "exact", "-o", plan.string(),
+                     "--save-state", state.string()});
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_THAT(p.err, HasSubstr("wrote the re-plan state"));
+  ASSERT_TRUE(fs::exists(state));
+  // The plan itself is the one without --save-state.
+  ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "-o", plain.string()}).code, 0);
+  EXPECT_EQ(slurp(plan), slurp(plain));
+  // With and without the state, warm and cold: the same re-planned bytes.
+  for (const bool cold : {false, true}) {
+    std::vector<std::string> a = {"replan",        mission.string(), plan.string(),
+                                  update.string(), "--at-time",      "190"};
+    if (cold) a.push_back("--cold");
+    std::vector<std::string> b = a;
+    b.insert(b.end(), {"--state", state.string()});
+    const CliResult without = run(a), with = run(b);
+    ASSERT_EQ(without.code, 0) << without.err;
+    ASSERT_EQ(with.code, 0) << with.err;
+    EXPECT_EQ(with.out, without.out) << (cold ? "cold" : "warm");
+    EXPECT_THAT(with.err, HasSubstr("voxel maps rebuilt, the others reused"));
+    EXPECT_THAT(with.err, Not(HasSubstr("re-deriving")));
+  }
+  // Another plan of the mission (another seed), another mission, not a state: exit 2, one line.
+  ASSERT_EQ(
+      run({"plan", mission.string(), "-q", "--fine", "exact", "--seed", "9", "-o", plan2.string()})
+          .code,
+      0);
+  const fs::path none = dir.path() / "none.json";
+  CliResult b = run({"replan", mission.string(), plan2.string(), update.string(), "--at-time",
+                     "190", "--state", state.string(), "-o", none.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_EQ(count_lines(b.err), 1U) << b.err;
+  EXPECT_THAT(b.err, HasSubstr("saved with another plan"));
+  const fs::path other = dir.write(
+      "other.json", uavplan::fixtures::small_mission_json(R"(, "no_fly_cells": [[3, 0]])"));
+  b = run({"replan", other.string(), plan.string(), update.string(), "--at-time", "190", "--state",
+           state.string(), "-o", none.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_THAT(b.err, HasSubstr("the mission differs"));
+  EXPECT_THAT(b.err, HasSubstr("no_fly_cell [3, 0]"));
+  b = run({"replan", mission.string(), plan.string(), update.string(), "--at-time", "190",
+           "--state", update.string(), "-o", none.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_THAT(b.err, HasSubstr("u.json: expected a uavplan re-plan state file"));
+  EXPECT_FALSE(fs::exists(none));
+  // --save-state needs a plan that replan can start from.
+  b = run({"plan", mission.string(), "--coarse-only", "--save-state", state.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_THAT(b.err, HasSubstr("--save-state: expected a full plan"));
+  b = run({"plan", mission.string(), "--coarse", "paper", "--save-state", state.string()});
+  EXPECT_EQ(b.code, 2);
+  EXPECT_THAT(b.err, HasSubstr("got paper"));
+}
+
 // --policy route plans lazily (the stderr report, an empty Fig. 2 policy) and verifies;
 // --policy full is the default's output on a small grid; a bad value is exit 2 naming the flag.
 TEST(PlanCli, PolicyScopeRouteIsLazyFullIsTheDefault) {
@@ -275,65 +337,4 @@ TEST(PlanCli, PolicyScopeRouteIsLazyFullIsTheDefault) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_THAT(bad.err, HasSubstr("--policy"));
   EXPECT_THAT(bad.err, HasSubstr("expected full or route"));
-  TEST(PlanCli, ReplanFromASavedStateGivesTheSameBytesAndRefusesAnotherPlan) {
-    TempDir dir;
-    const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
-    const fs::path update = dir.write(
-        "u.json",
-        R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
-    const fs::path plan = dir.path() / "plan.json", state = dir.path() / "plan.state";
-    const fs::path plain = dir.path() / "plain.json", plan2 = dir.path() / "plan2.json";
-    CliResult p = run({"plan", mission.string(), "--fine", "exact", "-o", plan.string(),
-                       "--save-state", state.string()});
-    ASSERT_EQ(p.code, 0) << p.err;
-    EXPECT_THAT(p.err, HasSubstr("wrote the re-plan state"));
-    ASSERT_TRUE(fs::exists(state));
-    // The plan itself is the one without --save-state.
-    ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "-o", plain.string()}).code,
-              0);
-    EXPECT_EQ(slurp(plan), slurp(plain));
-    // With and without the state, warm and cold: the same re-planned bytes.
-    for (const bool cold : {false, true}) {
-      std::vector<std::string> a = {"replan",        mission.string(), plan.string(),
-                                    update.string(), "--at-time",      "190"};
-      if (cold) a.push_back("--cold");
-      std::vector<std::string> b = a;
-      b.insert(b.end(), {"--state", state.string()});
-      const CliResult without = run(a), with = run(b);
-      ASSERT_EQ(without.code, 0) << without.err;
-      ASSERT_EQ(with.code, 0) << with.err;
-      EXPECT_EQ(with.out, without.out) << (cold ? "cold" : "warm");
-      EXPECT_THAT(with.err, HasSubstr("voxel maps rebuilt, the others reused"));
-      EXPECT_THAT(with.err, Not(HasSubstr("re-deriving")));
-    }
-    // Another plan of the mission (another seed), another mission, not a state: exit 2, one line.
-    ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "--seed", "9", "-o",
-                   plan2.string()})
-                  .code,
-              0);
-    const fs::path none = dir.path() / "none.json";
-    CliResult b = run({"replan", mission.string(), plan2.string(), update.string(), "--at-time",
-                       "190", "--state", state.string(), "-o", none.string()});
-    EXPECT_EQ(b.code, 2);
-    EXPECT_EQ(count_lines(b.err), 1U) << b.err;
-    EXPECT_THAT(b.err, HasSubstr("saved with another plan"));
-    const fs::path other = dir.write(
-        "other.json", uavplan::fixtures::small_mission_json(R"(, "no_fly_cells": [[3, 0]])"));
-    b = run({"replan", other.string(), plan.string(), update.string(), "--at-time", "190",
-             "--state", state.string(), "-o", none.string()});
-    EXPECT_EQ(b.code, 2);
-    EXPECT_THAT(b.err, HasSubstr("the mission differs"));
-    EXPECT_THAT(b.err, HasSubstr("no_fly_cell [3, 0]"));
-    b = run({"replan", mission.string(), plan.string(), update.string(), "--at-time", "190",
-             "--state", update.string(), "-o", none.string()});
-    EXPECT_EQ(b.code, 2);
-    EXPECT_THAT(b.err, HasSubstr("u.json: expected a uavplan re-plan state file"));
-    EXPECT_FALSE(fs::exists(none));
-    // --save-state needs a plan that replan can start from.
-    b = run({"plan", mission.string(), "--coarse-only", "--save-state", state.string()});
-    EXPECT_EQ(b.code, 2);
-    EXPECT_THAT(b.err, HasSubstr("--save-state: expected a full plan"));
-    b = run({"plan", mission.string(), "--coarse", "paper", "--save-state", state.string()});
-    EXPECT_EQ(b.code, 2);
-    EXPECT_THAT(b.err, HasSubstr("got paper"));
-  }
+}
