@@ -28,6 +28,8 @@ struct PlanOptions {
   /// Also write the re-plan state (planner/replan_state.hpp) of a feasible plan here.
   std::optional<std::filesystem::path> save_state;
   bool quiet{false};
+  std::optional<std::string> policy;  ///< full | route (none: auto, planner::PolicyScope)
+  bool eager{false};                  ///< build every cell's fine level up front
 };
 /// Plans; writes the plan (atomically) even when infeasible. 0 feasible, 1 infeasible.
 int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err);

@@ -7,12 +7,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "coarse/lazy_exact.hpp"
 #include "fine/free_space.hpp"
 #include "fine/smoothing.hpp"
 #include "fine/voxel_map.hpp"
 #include "geometry/grid.hpp"
 #include "planner/coarse_adapter.hpp"
 #include "planner/incremental_world.hpp"
+#include "planner/lazy_world.hpp"
 #include "planner/macro_costs.hpp"
 #include "planner/refine.hpp"
 #include "planner/trajectory.hpp"
@@ -59,7 +61,11 @@ std::optional<MacroCell> airborne_cell(const mission::Mission& m, const PlannerO
 class TwoLevelPlanning {
  public:
   TwoLevelPlanning(const mission::Mission& m, const PlannerOptions& opt)
-      : m_(m), opt_(opt), air_cell_(airborne_cell(m, opt)), warm_(opt.coarse_warm_q) {
+      : m_(m),
+        opt_(opt),
+        air_cell_(airborne_cell(m, opt)),
+        warm_(opt.coarse_warm_q),
+        lazy_(plans_lazily(opt, m.grid)) {
     res_.plan = base_plan(m, opt);
     if (air_cell_) start_ = coarse::StartState{to_coarse(*air_cell_), opt.airborne->battery};
   }
@@ -75,12 +81,18 @@ class TwoLevelPlanning {
       plan_coarse_only();
       return std::move(res_);
     }
-    // fine world → macro costs → loop { coarse → refine → smooth → stitch → feedback }
-    if (!build_fine_world() || !derive_macro_costs()) return std::move(res_);
+    // fine world → macro costs → loop { coarse → refine → smooth → stitch → feedback }; the
+    // lazy planner builds the fine world along the coarse search instead (planner/lazy_world).
+    if (lazy_) {
+      if (!build_lazy_world()) return std::move(res_);
+    } else if (!build_fine_world() || !derive_macro_costs()) {
+      return std::move(res_);
+    }
     RouteRefiner refiner(fw_, m_.uav, opt_.fine_method, opt_.seed);
     for (int attempt = 0;; ++attempt) {
       if (!plan_coarse_route(attempt)) return std::move(res_);
       const RouteCells route = route_cells(res_.coarse.route);
+      if (lazy_) fw_ = lazy_world_->route_world(route.cells);  // the refiner reads fw_
       Refinement ref = refine(refiner, route);
       if (ref.failure != RefineFailure::none) {
         if (!close_blocked_move(ref, route, attempt)) return std::move(res_);
@@ -119,7 +131,7 @@ class TwoLevelPlanning {
   // the reason names the constraint (walled off vs a gap wider than the battery range).
   std::string infeasible_reason(const coarse::MacroMap& map, const coarse::Route& r) const {
     std::string why = r.reason.empty() ? "the coarse method found no feasible route" : r.reason;
-    if (opt_.coarse_method == mission::CoarseMethod::exact) return why;
+    if (opt_.coarse_method == mission::CoarseMethod::exact || lazy_) return why;
     coarse::CoarseParams ep = coarse_params_with({});
     ep.method = coarse::Method::exact;
     ep.exact_policy = false;
@@ -190,6 +202,168 @@ class TwoLevelPlanning {
     return true;
   }
 
+  // 1'. Lazy fine world: the bounds map and heuristic, the endpoints' cells (and a mid-air
+  //     start's entry); everything else is built when the coarse search pops one of its moves.
+  bool build_lazy_world() {
+    auto t0 = Clock::now();
+    progress("coarse bounds", 0.0);
+    space_.emplace(m_, fine::make_world(m_), fine::make_coverage(m_));
+    lazy_world_.emplace(m_, *space_, air_cell_.has_value(), opt_.lazy_cache_cells);
+    if (air_cell_ && !lazy_world_->set_air(*opt_.airborne, *air_cell_)) {
+      res_.plan.reason = no_air_entry_reason(*space_, *opt_.airborne, *air_cell_);
+      return false;
+    }
+    lazy_costs_.emplace(*lazy_world_, m_);
+    map_.emplace(lazy_costs_->bounds_map(opt_.threads));
+    heuristic_s_ = coarse::time_to_destination_s(*map_);
+    for (const MacroCell& c : {air_cell_.value_or(m_.start), m_.destination})
+      lazy_costs_->resolve(*map_, c);
+    const bool airborne = air_cell_.has_value();
+    const auto start_cell = lazy_world_->get(m_.start);
+    const auto dest_cell = lazy_world_->get(m_.destination);
+    fw_.air = lazy_world_->air();
+    if (auto why = pad_failure(start_cell->fields, dest_cell->fields, airborne, m_)) {
+      res_.plan.reason = std::move(*why);
+      finish_lazy_stats();
+      return false;
+    }
+    res_.stats.coarse_map_s = seconds_since(t0);
+    progress("coarse bounds", 1.0);
+    return true;
+  }
+
+  // 3a'. The lazy coarse search: exact by lazy A* on the bounds map. The energy learner learns
+  //      on the corridor that search evaluated (coarse_on_corridor).
+  void plan_coarse_lazily() {
+    const double build0 = lazy_world_->build_s();
+    const coarse::StartState from = start_.value_or(coarse::StartState{to_coarse(m_.start), 1.0});
+    coarse::LazyExactStats st;
+    coarse::CoarseResult cr;
+    cr.route = coarse::solve_exact_lazy(*map_, *lazy_costs_, heuristic_s_, from, &st);
+    res_.stats.lazy.labels_settled += st.labels_settled;
+    res_.stats.lazy.labels_pushed += st.labels_pushed;
+    res_.stats.lazy.pending_pushed += st.pending_pushed;
+    if (opt_.coarse_method == mission::CoarseMethod::energy) {
+      cr = learn_on_corridor(cr.route);
+      res_.stats.coarse_episodes += cr.episodes_run;
+    }
+    res_.coarse = std::move(cr);
+    for (std::string& n : lazy_costs_->take_notes()) res_.stats.notes.push_back(std::move(n));
+    const double built = lazy_world_->build_s() - build0;
+    res_.stats.voxel_maps_s += built;
+    res_.stats.coarse_s -= built;  // the caller adds the whole wall time of the search
+    finish_lazy_stats();
+  }
+
+  // The energy learner on the corridor: the cells the lazy exact search resolved, as a map of
+  // their bounding rectangle in which every other cell is no-fly and every move between two
+  // corridor cells has its true price (evaluated now where the search did not need it; both
+  // cells are built). The learner's state space is that rectangle × battery levels, not the
+  // grid's; its route is mapped back. `exact`: the lazy exact answer (an infeasible one ends
+  // here: outside the corridor there is nothing the learner could use).
+  coarse::CoarseResult learn_on_corridor(const coarse::Route& exact) {
+    coarse::CoarseResult out;
+    if (!exact.feasible) {
+      out.route = exact;
+      out.route.reason =
+          "energy (route policy, learning on the exact search's corridor): " + exact.reason;
+      return out;
+    }
+    const geometry::GridSpec& g = m_.grid;
+    int r0 = m_.start.row, r1 = m_.start.row, c0 = m_.start.col, c1 = m_.start.col;
+    for (std::size_t i = 0; i < g.macro_count(); ++i) {
+      const MacroCell c = geometry::macro_from_index(g, i);
+      if (!lazy_costs_->resolved(c)) continue;
+      r0 = std::min(r0, c.row), r1 = std::max(r1, c.row);
+      c0 = std::min(c0, c.col), c1 = std::max(c1, c.col);
+    }
+    const int rows = r1 - r0 + 1, cols = c1 - c0 + 1;
+    const auto local = [&](const MacroCell& c) { return coarse::Cell{c.row - r0, c.col - c0}; };
+    coarse::MacroMap sub(rows, cols);
+    sub.set_endpoints(local(m_.start), local(m_.destination));
+    sub.set_recharge_s(map_->recharge_s());
+    sub.set_min_battery(map_->min_battery());
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const MacroCell gc{r + r0, c + c0};
+        const coarse::Cell lc{r, c};
+        const bool in = lazy_costs_->resolved(gc);
+        if (lc != sub.start() && lc != sub.destination())
+          sub.set_kind(lc, in ? map_->kind(to_coarse(gc)) : coarse::CellKind::no_fly);
+        for (coarse::Move mv : coarse::kAllMoves) {
+          const MacroCell gn = geometry::neighbour(gc, to_geometry(mv));
+          if (!sub.contains(local(gn))) continue;
+          if (!in || !lazy_costs_->resolved(gn)) {
+            sub.set_open(lc, mv, false);
+            continue;
+          }
+          if (!lazy_costs_->evaluated(to_coarse(gc), mv))
+            lazy_costs_->evaluate(*map_, to_coarse(gc), mv);
+          const bool open = map_->open(to_coarse(gc), mv);
+          sub.set_open(lc, mv, open);
+          if (!open) continue;
+          sub.set_energy(lc, mv, map_->energy(to_coarse(gc), mv));
+          sub.set_time_s(lc, mv, map_->time_s(to_coarse(gc), mv));
+        }
+      }
+    }
+    coarse::CoarseParams p = coarse_params_with({});
+    if (start_) p.start = coarse::StartState{local(to_geometry(start_->cell)), start_->battery};
+    // The battery quantum: an eighth of the least move energy of the whole grid's BOUNDS (the
+    // eager learner's rule, coarse::EnergyModelParams::quantum, on a lower bound of the grid's
+    // least move): never coarser than the eager learner's, whatever the corridor holds.
+    if (p.energy.model.quantum <= 0.0) p.energy.model.quantum = exact_min_energy(*map_) / 8.0;
+    // The learner's table is states × 5 doubles: refuse a corridor whose table would not fit
+    // the bounded memory this mode promises (the exact method has no such table).
+    const double states = static_cast<double>(rows) * cols * (1.0 + 1.0 / p.energy.model.quantum);
+    if (states > kMaxCorridorStates) {
+      out.route.reason = "energy (route policy): the exact search's corridor spans " +
+                         std::to_string(rows) + " x " + std::to_string(cols) + " cells, about " +
+                         std::to_string(static_cast<long long>(states)) +
+                         " learner states (limit " +
+                         std::to_string(static_cast<long long>(kMaxCorridorStates)) +
+                         "); plan it with --coarse exact, or --policy full on a smaller area";
+      return out;
+    }
+    out = coarse::plan_coarse(sub, p);
+    for (coarse::RouteStep& step : out.route.steps) {
+      step.cell.row += r0;
+      step.cell.col += c0;
+    }
+    out.policy.clear();  // the corridor's letters are no Fig. 2 policy of the grid
+    out.q.clear();       // ... and its table no warm start for the grid
+    if (!out.route.feasible) {
+      out.route.reason =
+          "energy (route policy, learning on the exact search's corridor): " + out.route.reason +
+          "; the exact solver finds a route of " + std::to_string(exact.moves()) +
+          " moves (the learner missed it)";
+    }
+    return out;
+  }
+
+  // The least open move energy of a map (the energy learner's quantum is an eighth of it).
+  static double exact_min_energy(const coarse::MacroMap& map) {
+    double e = 1.0;
+    for (int i = 0; i < map.num_cells(); ++i) {
+      for (coarse::Move mv : coarse::kAllMoves) {
+        if (map.open(map.cell(i), mv)) e = std::min(e, map.energy(map.cell(i), mv));
+      }
+    }
+    return e;
+  }
+
+  /// Largest energy-learner state space a route-policy plan accepts (≈ 0.7 GB of Q table).
+  static constexpr double kMaxCorridorStates = 16.0 * 1024 * 1024;
+
+  void finish_lazy_stats() {
+    const LazyFineStats search = res_.stats.lazy;
+    res_.stats.lazy = lazy_world_->stats();
+    res_.stats.lazy.labels_settled = search.labels_settled;
+    res_.stats.lazy.labels_pushed = search.labels_pushed;
+    res_.stats.lazy.pending_pushed = search.pending_pushed;
+    res_.stats.cells_built = static_cast<std::size_t>(res_.stats.lazy.cells_built);
+  }
+
   // 2. Macro costs: the coarse map from the fine one.
   bool derive_macro_costs() {
     if (auto why = pad_failure(fw_, m_)) {
@@ -205,9 +379,16 @@ class TwoLevelPlanning {
   bool plan_coarse_route(int attempt) {
     const auto t0 = Clock::now();
     progress("coarse", 0.0);
-    const bool warm_energy = !warm_.empty() && opt_.coarse_method == mission::CoarseMethod::energy;
-    res_.coarse =
-        coarse::plan_coarse(*map_, coarse_params_with(warm_energy ? warm_ : std::vector<double>{}));
+    const bool warm_energy =
+        !lazy_ && !warm_.empty() && opt_.coarse_method == mission::CoarseMethod::energy;
+    if (lazy_) {
+      plan_coarse_lazily();
+    } else {
+      coarse::CoarseParams p = coarse_params_with(warm_energy ? warm_ : std::vector<double>{});
+      p.exact_policy = resolved_policy(opt_, m_.grid) == PolicyScope::full;
+      res_.coarse = coarse::plan_coarse(*map_, p);
+      if (resolved_policy(opt_, m_.grid) != PolicyScope::full) res_.coarse.policy.clear();
+    }
     res_.stats.coarse_episodes += res_.coarse.episodes_run;
     // A feedback re-plan changes a few moves of the map: the last table is a warm start too.
     if (warm_energy) warm_ = res_.coarse.q;
@@ -312,11 +493,39 @@ class TwoLevelPlanning {
   PlannerResult res_;
   std::optional<fine::FreeSpace> space_;
   FineWorld fw_;
-  std::optional<coarse::MacroMap> map_;  // from derive_macro_costs on
+  std::optional<coarse::MacroMap> map_;  // from derive_macro_costs on (lazy: the bounds map)
+  const bool lazy_;                      // plans_lazily: the fine level along the search
+  std::optional<LazyFineWorld> lazy_world_;
+  std::optional<LazyMacroCosts> lazy_costs_;
+  std::vector<double> heuristic_s_;  // lazy: consistent lower bound on the time to go
   Clock::time_point coarse_map_t0_;
 };
 
 }  // namespace
+
+const char* to_string(PolicyScope p) {
+  switch (p) {
+    case PolicyScope::automatic:
+      return "auto";
+    case PolicyScope::full:
+      return "full";
+    case PolicyScope::route:
+      return "route";
+  }
+  return "?";
+}
+
+PolicyScope resolved_policy(const PlannerOptions& o, const geometry::GridSpec& g) {
+  if (o.policy != PolicyScope::automatic) return o.policy;
+  return static_cast<double>(g.rows) * g.cols <= kAutoFullPolicyCells ? PolicyScope::full
+                                                                      : PolicyScope::route;
+}
+
+bool plans_lazily(const PlannerOptions& o, const geometry::GridSpec& g) {
+  // Incremental re-planning reuses and keeps a whole (eager) fine world.
+  return !o.eager && !o.coarse_only && resolved_policy(o, g) == PolicyScope::route &&
+         o.coarse_method != mission::CoarseMethod::paper && !o.reuse_world && !o.keep_world;
+}
 
 PlannerOptions options_from_mission(const mission::Mission& m) {
   PlannerOptions o;

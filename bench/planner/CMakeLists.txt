@@ -2,7 +2,9 @@ uavplan_add_bench(bench_two_level SOURCES two_level_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
 uavplan_add_bench(bench_replan SOURCES replan_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
-uavplan_add_bench(bench_replan_incremental SOURCES replan_incremental_bench.cpp
-                  LIBS uavplan::planner uavplan::plan uavplan::mission uavplan::util)
 # Scale missions: the generator as a tool, and the planning-cost bench over it.
 uavplan_add_bench(make_scale_mission SOURCES make_scale_mission.cpp LIBS)
+uavplan_add_bench(bench_scale SOURCES scale_bench.cpp
+                  LIBS uavplan::planner uavplan::plan uavplan::mission)
+uavplan_add_bench(bench_replan_incremental SOURCES replan_incremental_bench.cpp
+                  LIBS uavplan::planner uavplan::plan uavplan::mission uavplan::util)
