@@ -225,7 +225,7 @@ int cmd_validate(const ValidateOptions& options, std::ostream& out, std::ostream
     }
     const CoverageSummary cs = summarize_coverage(m, progress);
     if (large) {
-      // Memory per station (issue 12: bounded and reported), large missions only.
+      // Memory per station (bounded, so it is reported), large missions only.
       const double n = static_cast<double>(std::max<std::size_t>(1, m.base_stations.size()));
       const std::size_t list = station_list_bytes(m);
       o << "memory      " << m.base_stations.size() << " base stations: " << mib(list)

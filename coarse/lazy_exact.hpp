@@ -10,8 +10,8 @@
 // settled at the destination is a minimum-time route of the TRUE map — what solve_exact_from
 // returns on the fully evaluated map — while only the moves the search pops are evaluated.
 //
-// External documentation: paper eqs. 3–5 (minimise T, e ≥ e_min, e(S) = E_max); issue 12 §1.
-// Units: seconds, full batteries.
+// External documentation: paper eqs. 3–5 (minimise T, e ≥ e_min, e(S) = E_max); README "Cost
+// model". Units: seconds, full batteries.
 #pragma once
 
 #include <cstdint>

@@ -101,11 +101,11 @@ struct Mission {
   bool is_no_fly_cell(const geometry::MacroCell& c) const;
 };
 
-/// True for missions above every size planned before issue 12: more than 11 000 base stations
-/// (the reader's old limits: 1 000 listed + 10 000 from station files) or more than 250 000 macro
-/// cells (500 × 500). `validate` adds its memory line and progress and budgets its coverage
-/// lattice by the stations a sample looks at, and the images downsample, only for these: every
-/// output of a smaller mission stays byte-identical.
+/// True for missions above every size the reader accepted before the lazy fine level: more than 11
+/// 000 base stations (the reader's old limits: 1 000 listed + 10 000 from station files) or more
+/// than 250 000 macro cells (500 × 500). `validate` adds its memory line and progress and budgets
+/// its coverage lattice by the stations a sample looks at, and the images downsample, only for
+/// these: every output of a smaller mission stays byte-identical.
 bool large_mission(const Mission& m);
 
 /// A rejected input (file, JSON pointer, expectation): util's one type, under the name the

@@ -24,12 +24,12 @@ struct MissionLimits {
   static constexpr int max_fine = 200;      ///< fine rows and columns each
   static constexpr int max_altitudes = 32;  ///< fine altitude levels
   /// rows·cols·fine.rows·fine.cols·levels: the default fine grid (20 × 20 × 5) over the largest
-  /// macro grid (issue 12: the lazy fine level builds only the cells the search touches; an
+  /// macro grid (the lazy fine level builds only the cells the search touches; an
   /// eager plan of such a mission needs ~17 KB a macro cell).
   static constexpr std::uint64_t max_voxels = 8'000'000'000;
   static constexpr std::size_t max_zones = 10'000;
   static constexpr std::size_t max_obstacles = 100'000;
-  /// Listed in base_stations (issue 12: a country's towers). Memory per station is bounded
+  /// Listed in base_stations (a country's towers). Memory per station is bounded
   /// (about 200 bytes in the Mission, `validate` reports it); the JSON text of 10^6 stations is
   /// ~80 MB, hence max_file_bytes.
   static constexpr std::size_t max_base_stations = 1'000'000;

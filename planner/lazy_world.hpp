@@ -1,4 +1,4 @@
-// planner/lazy_world — the fine level on demand (issue 12 §1): a macro cell's voxel map and hub
+// planner/lazy_world — the fine level on demand: a macro cell's voxel map and hub
 // fields are built only when the coarse search needs one of its moves, and kept in a bounded
 // least-recently-used cache; the coarse map starts as admissible lower bounds that need no voxel
 // map (LazyMacroCosts::bounds_map, proof there) and each move gets its true price

@@ -40,7 +40,7 @@ struct AirborneStart {
 };
 
 /// How much of the grid the plan's Fig. 2 policy covers, and so how much of the fine level is
-/// built (issue 12 §1; README "Cost model").
+/// built (README "Cost model").
 enum class PolicyScope : std::uint8_t {
   /// `full` on grids of at most kAutoFullPolicyCells cells, `route` above.
   automatic,

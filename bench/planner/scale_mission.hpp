@@ -1,8 +1,8 @@
 // bench/planner/scale_mission — deterministic-by-seed scale missions for the planning-cost bench
-// (issue 12 §4): N × N macro cells of 800 m (the default mission's fine grid, UAV and radio), a
-// square lattice of ground stations (20 dBm, 25 m) every `lattice_m`, random power stations and
-// random no-fly cells, start [1, 1], destination [N − 2, N − 2]. Only the standard library: the
-// same text comes out of the in-process bench and of the `make_scale_mission` tool.
+// (README "Cost model"): N × N macro cells of 800 m (the default mission's fine grid, UAV and
+// radio), a square lattice of ground stations (20 dBm, 25 m) every `lattice_m`, random power
+// stations and random no-fly cells, start [1, 1], destination [N − 2, N − 2]. Only the standard
+// library: the same text comes out of the in-process bench and of the `make_scale_mission` tool.
 //
 // With the defaults N = 1000 is 800 km × 800 km, 267² = 71 289 stations (a 3 km lattice: the
 // eq. 1 radius at 40 m is 1.88 km, so the centres of the lattice squares are coverage holes).

@@ -1,5 +1,5 @@
 // plan/detail/station_index — the verifier's own spatial index of the base stations, so that a
-// sample's best server is found among the stations nearby instead of all of them (issue 12: 10^6
+// sample's best server is found among the stations nearby instead of all of them (10^6
 // stations, plans across 10^6 macro cells). Written for the verifier alone: it shares no code with
 // channel::CoverageField's bucket grid (only channel's BaseStation value type), and it answers with
 // exactly the scan's result (link_at, plan/detail/models.hpp), not an approximation of it.
