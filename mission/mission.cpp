@@ -32,12 +32,31 @@ std::optional<FineMethod> fine_method_from_string(const std::string& s) {
 }
 
 bool Mission::is_power_station(const geometry::MacroCell& c) const {
-  return c == start ||
-         std::find(power_stations.begin(), power_stations.end(), c) != power_stations.end();
+  if (c == start ||
+      std::find(power_stations.begin(), power_stations.end(), c) != power_stations.end()) {
+    return true;
+  }
+  return std::any_of(fleet.begin(), fleet.end(), [&c](const FleetUav& u) { return u.start == c; });
 }
 
 bool Mission::is_no_fly_cell(const geometry::MacroCell& c) const {
   return std::find(no_fly_cells.begin(), no_fly_cells.end(), c) != no_fly_cells.end();
+}
+
+int Mission::pads_at(const geometry::MacroCell& c) const {
+  for (std::size_t i = 0; i < power_stations.size(); ++i) {
+    if (power_stations[i] == c) return i < power_station_pads.size() ? power_station_pads[i] : 1;
+  }
+  return 1;
+}
+
+Mission Mission::for_uav(std::size_t index) const {
+  if (fleet.empty()) return *this;
+  Mission one = *this;
+  one.fleet.clear();
+  one.start = fleet.at(index).start;
+  one.destination = fleet.at(index).destination;
+  return one;
 }
 
 }  // namespace uavplan::mission

@@ -72,6 +72,17 @@ struct StationFileSource {
   StationFileCounts counts;
 };
 
+/// One UAV of SPEC `fleet` ("Several UAVs sharing power stations"): it waits on the ground at
+/// its start pad from depart_s on (it may take off later) and flies to its destination. Every UAV
+/// of a fleet has the mission's `uav` parameters.
+struct FleetUav {
+  std::string id;             ///< unique within the fleet
+  geometry::MacroCell start;  ///< a power station (its pad), left with a full battery
+  geometry::MacroCell destination;
+  double depart_s{0.0};  ///< earliest take-off, seconds of mission time
+  friend bool operator==(const FleetUav&, const FleetUav&) = default;
+};
+
 /// A whole mission, validated: every cell inside the grid, sizes bounded, values finite.
 struct Mission {
   std::string name{"mission"};
@@ -81,6 +92,13 @@ struct Mission {
   geometry::MacroCell start{1, 1};
   geometry::MacroCell destination{14, 14};
   std::vector<geometry::MacroCell> power_stations;  ///< as listed; the start is one implicitly
+  /// Pads of each power_stations entry (same order and length; SPEC `{ "cell", "pads" }`,
+  /// default 1). Only fleets use them: one UAV never competes for a pad.
+  std::vector<int> power_station_pads;
+  /// SPEC `fleet`: several UAVs instead of one; empty for a one-UAV mission. With a fleet,
+  /// `start` and `destination` are the first UAV's (so that single-UAV code paths such as
+  /// `validate` keep working) and every UAV's start is a power station.
+  std::vector<FleetUav> fleet;
   std::vector<geometry::MacroCell> no_fly_cells;
   std::vector<geometry::NoFlyZone> no_fly_zones;
   std::vector<geometry::Box> obstacles;
@@ -99,6 +117,12 @@ struct Mission {
   bool is_power_station(const geometry::MacroCell& c) const;
   /// True when the cell is listed in no_fly_cells.
   bool is_no_fly_cell(const geometry::MacroCell& c) const;
+  /// Pads at the cell: its power_station_pads entry when listed, else 1 (a start or destination
+  /// pad that is not listed as a station holds one UAV at a time).
+  int pads_at(const geometry::MacroCell& c) const;
+  /// The mission as one mission per UAV: for a fleet, a copy with that UAV's start and
+  /// destination (and no fleet); for a one-UAV mission, itself.
+  Mission for_uav(std::size_t index) const;
 };
 
 /// A rejected input (file, JSON pointer, expectation): util's one type, under the name the

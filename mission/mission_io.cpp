@@ -122,7 +122,7 @@ void read_optional(const Reader& r, const Obj& o, const char* key, double& field
 UavParams read_uav(const Reader& r, const json& j) {
   const Obj o(r, j, "/uav",
               {"speed_mps", "endurance_s", "min_battery", "climb_s_per_m", "safety_radius_m",
-               "recharge_s", "energy_model", "rotary_wing", "land_to_recharge"});
+               "recharge_s", "energy_model", "rotary_wing", "land_to_recharge", "separation_m"});
   UavParams u;
   if (const json* v = o.find("energy_model")) {
     const std::string name = v->is_string() ? v->get<std::string>() : std::string();
@@ -168,6 +168,7 @@ UavParams read_uav(const Reader& r, const json& j) {
   opt("climb_s_per_m", u.climb_s_per_m, {0.0, 1000.0, false, false, "s/m"});
   opt("safety_radius_m", u.safety_radius_m, {0.0, 1000.0, false, false, "m"});
   opt("recharge_s", u.recharge_s, {0.0, 1e7, false, false, "s"});
+  opt("separation_m", u.separation_m, {0.0, 1e5, false, false, "m"});
   if (const json* v = o.find("land_to_recharge"))
     u.land_to_recharge = r.boolean(*v, o.at("land_to_recharge"));
   return u;
@@ -329,20 +330,41 @@ Eigen::Vector2d read_geo_xy(const Reader& r, const Obj& o, const std::optional<G
   return xy;
 }
 
-/// SPEC `power_stations`: cells [row, col] or, with an origin, {lat_deg, lon_deg} (the macro cell
-/// holding that position); each cell once.
+/// Pads a fleet's station may have (SPEC `{ "cell": [r, c], "pads": N }`).
+constexpr int kMaxPads = 64;
+
+/// SPEC `power_stations`: cells [row, col], `{ "cell": [r, c], "pads": N }` or, with an origin,
+/// {lat_deg, lon_deg[, pads]} (the macro cell holding that position); each cell once. The pads
+/// of every entry (default 1) go to `pads`.
 std::vector<geometry::MacroCell> read_power_stations(const Reader& r, const json& j,
                                                      const geometry::GridSpec& g,
-                                                     const std::optional<GeoFrame>& frame) {
+                                                     const std::optional<GeoFrame>& frame,
+                                                     std::vector<int>& pads) {
   const std::string p = "/power_stations";
   r.array(j, p, "cells [row, col]", g.macro_count());
   std::vector<geometry::MacroCell> cells;
   std::vector<int> first_index(g.macro_count(), -1);
+  pads.clear();
   for (std::size_t i = 0; i < j.size(); ++i) {
     geometry::MacroCell c;
+    int n = 1;
     if (j[i].is_object()) {
-      const Obj o(r, j[i], child(p, i), {"lat_deg", "lon_deg"});
-      c = *geometry::macro_cell_of_checked(g, read_geo_xy(r, o, frame, g, "a power station"));
+      const Obj o(r, j[i], child(p, i), {"cell", "lat_deg", "lon_deg", "pads"});
+      if (const json* v = o.find("pads"))
+        n = static_cast<int>(r.integer(*v, o.at("pads"), 1, kMaxPads));
+      if (const json* v = o.find("cell")) {
+        if (o.find("lat_deg") || o.find("lon_deg")) {
+          r.fail(o.at("cell"), "expected either cell or lat_deg/lon_deg, got both");
+        }
+        c = r.cell(*v, o.at("cell"), g);
+      } else if (o.find("lat_deg") || o.find("lon_deg")) {
+        c = *geometry::macro_cell_of_checked(g, read_geo_xy(r, o, frame, g, "a power station"));
+      } else {
+        r.fail(o.pointer(),
+               "expected a power station { \"cell\": [row, col], \"pads\": N } or "
+               "{ \"lat_deg\", \"lon_deg\" }, got " +
+                   describe(j[i]));
+      }
     } else {
       c = r.cell(j[i], child(p, i), g);
     }
@@ -354,6 +376,7 @@ std::vector<geometry::MacroCell> read_power_stations(const Reader& r, const json
     }
     first = static_cast<int>(i);
     cells.push_back(c);
+    pads.push_back(n);
   }
   return cells;
 }
@@ -558,6 +581,42 @@ void read_station_files(const Reader& r, const json& j, const std::filesystem::p
   }
 }
 
+/// Fleet size the reader accepts (the planner's joint search is about pads and time, not a swarm).
+constexpr std::size_t kMaxFleet = 256;
+
+/// SPEC `fleet`: UAVs with unique ids, start ≠ destination, depart_s ≥ 0.
+std::vector<FleetUav> read_fleet(const Reader& r, const json& j, const geometry::GridSpec& g) {
+  const std::string p = "/fleet";
+  r.array(j, p, "UAVs { id, start, destination, depart_s }", kMaxFleet);
+  if (j.empty())
+    r.fail(p, "expected at least one UAV { id, start, destination, depart_s }, got []");
+  std::vector<FleetUav> fleet;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const Obj o(r, j[i], child(p, i), {"id", "start", "destination", "depart_s"});
+    FleetUav u;
+    u.id = r.string(o.require("id"), o.at("id"), 64);
+    if (u.id.empty()) r.fail(o.at("id"), "expected a non-empty UAV id, got \"\"");
+    for (std::size_t k = 0; k < fleet.size(); ++k) {
+      if (fleet[k].id == u.id) {
+        r.fail(o.at("id"), "expected a unique UAV id, got " + describe(j[i]["id"]) +
+                               " again (first at " + child(child(p, k), "id") + ")");
+      }
+    }
+    u.start = r.cell(o.require("start"), o.at("start"), g);
+    u.destination = r.cell(o.require("destination"), o.at("destination"), g);
+    if (u.destination == u.start) {
+      r.fail(o.at("destination"), "expected a cell other than the UAV's start " +
+                                      geometry::to_string(u.start) + ", got " +
+                                      geometry::to_string(u.destination));
+    }
+    if (const json* v = o.find("depart_s")) {
+      u.depart_s = r.number(*v, o.at("depart_s"), {0.0, 1e7, false, false, "s"});
+    }
+    fleet.push_back(std::move(u));
+  }
+  return fleet;
+}
+
 CoarseConfig read_coarse(const Reader& r, const json& j) {
   const Obj o(r, j, "/coarse", {"method", "episodes", "gamma", "alpha", "rewards"});
   CoarseConfig c;
@@ -602,7 +661,7 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   const Obj o(r, doc, "",
               {"name", "seed", "grid", "uav", "start", "destination", "power_stations",
                "no_fly_cells", "no_fly_zones", "obstacles", "octomap", "radio", "base_stations",
-               "coarse", "fine", "origin", "station_files"});
+               "coarse", "fine", "origin", "station_files", "fleet"});
   Mission m;
   m.source = source;
   if (const json* v = o.find("name")) m.name = r.string(*v, "/name", MissionLimits::max_name_bytes);
@@ -624,25 +683,50 @@ Mission read_document(const Reader& r, const json& doc, const std::filesystem::p
   // Cells need the grid. The endpoints have no default: a plan to a default cell is never what a
   // user meant.
   const auto& g = m.grid;
-  m.start = r.cell(o.require_field("start"), "/start", g);
-  m.destination = r.cell(o.require_field("destination"), "/destination", g);
-  if (m.destination == m.start) {
-    r.fail("/destination", "expected a cell other than the start " + geometry::to_string(m.start) +
-                               ", got " + geometry::to_string(m.destination));
+  if (const json* v = o.find("fleet")) {
+    // SPEC "Several UAVs": `fleet` replaces start / destination.
+    for (const char* key : {"start", "destination"}) {
+      if (o.find(key)) {
+        r.fail(o.at(key), std::string("expected no /") + key +
+                              " with a /fleet (each UAV has its own start and destination)");
+      }
+    }
+    m.fleet = read_fleet(r, *v, g);
+    m.start = m.fleet.front().start;
+    m.destination = m.fleet.front().destination;
+  } else {
+    m.start = r.cell(o.require_field("start"), "/start", g);
+    m.destination = r.cell(o.require_field("destination"), "/destination", g);
+    if (m.destination == m.start) {
+      r.fail("/destination", "expected a cell other than the start " +
+                                 geometry::to_string(m.start) + ", got " +
+                                 geometry::to_string(m.destination));
+    }
   }
   if (const json* v = o.find("no_fly_cells"))
     m.no_fly_cells = read_cells(r, *v, "/no_fly_cells", g);
   for (std::size_t i = 0; i < m.no_fly_cells.size(); ++i) {
     const auto& c = m.no_fly_cells[i];
-    if (c == m.start || c == m.destination) {
+    if (m.fleet.empty() && (c == m.start || c == m.destination)) {
       r.fail(child("/no_fly_cells", i), std::string("expected a cell other than the ") +
                                             (c == m.start ? "start " : "destination ") +
                                             geometry::to_string(c) + ", got " +
                                             geometry::to_string(c));
     }
+    for (std::size_t k = 0; k < m.fleet.size(); ++k) {
+      const FleetUav& u = m.fleet[k];
+      if (c == u.start || c == u.destination) {
+        r.fail(child("/no_fly_cells", i),
+               std::string("expected a cell other than the ") +
+                   (c == u.start ? "start " : "destination ") + geometry::to_string(c) +
+                   " of UAV \"" + u.id + "\" (" +
+                   child(child("/fleet", k), c == u.start ? "start" : "destination") + "), got " +
+                   geometry::to_string(c));
+      }
+    }
   }
   if (const json* v = o.find("power_stations"))
-    m.power_stations = read_power_stations(r, *v, g, frame);
+    m.power_stations = read_power_stations(r, *v, g, frame, m.power_station_pads);
   for (std::size_t i = 0; i < m.power_stations.size(); ++i) {
     if (m.is_no_fly_cell(m.power_stations[i])) {
       r.fail(child("/power_stations", i), "expected a cell that is not a no-fly cell, got " +

@@ -75,7 +75,19 @@ struct UavParams {
   /// SPEC uav.land_to_recharge: every recharge on the ground at the pad (z = 0), reached by a
   /// descent from the first altitude and left by a climb to it, both paid by the energy model.
   bool land_to_recharge{false};
+  /// SPEC uav.separation_m: the least distance between two airborne UAVs of a fleet.
+  double separation_m{30.0};
 };
+
+/// Energy of hovering wait_s seconds in place (SPEC `wait` waypoints), in full batteries:
+/// wait_s / endurance_s (linear), P(0) · wait_s / (battery_wh · 3600) (rotary_wing).
+inline double hover_energy(const UavParams& uav, double wait_s) {
+  if (uav.energy_model == EnergyModel::rotary_wing) {
+    return propulsion_power_w(uav.rotary_wing, 0.0) * wait_s /
+           (uav.rotary_wing.battery_wh * 3600.0);
+  }
+  return wait_s / uav.endurance_s;
+}
 
 /// Tolerance on battery comparisons, in full batteries: energies are sums of floating point
 /// values (0.1 is not exact in binary), so "battery ≥ min_battery" is tested as battery ≥

@@ -12,6 +12,8 @@ const char* to_string(WaypointEvent e) {
       return "recharge";
     case WaypointEvent::land:
       return "land";
+    case WaypointEvent::wait:
+      return "wait";
   }
   return "";
 }
@@ -20,6 +22,7 @@ std::optional<WaypointEvent> waypoint_event_from_string(const std::string& s) {
   if (s == "takeoff") return WaypointEvent::takeoff;
   if (s == "recharge") return WaypointEvent::recharge;
   if (s == "land") return WaypointEvent::land;
+  if (s == "wait") return WaypointEvent::wait;
   return std::nullopt;
 }
 

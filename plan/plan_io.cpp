@@ -107,10 +107,132 @@ Waypoint read_waypoint(const Reader& r, const json& j, const std::string& p) {
     const std::string pe = child(p, "event");
     const std::string name = r.string(*v, pe);
     const auto e = waypoint_event_from_string(name);
-    if (!e) r.fail(pe, "expected one of \"takeoff\", \"recharge\", \"land\", got " + describe(*v));
+    if (!e) {
+      r.fail(pe,
+             "expected one of \"takeoff\", \"recharge\", \"land\", \"wait\", got " + describe(*v));
+    }
     w.event = *e;
   }
+  if (const json* v = r.find(j, "wait_s")) w.wait_s = r.number(*v, child(p, "wait_s"));
   return w;
+}
+
+mission::CoarseMethod read_coarse_method(const Reader& r, const json& coarse,
+                                         const std::string& pc) {
+  const json& method = r.require(coarse, pc, "method");
+  const auto cm = mission::coarse_method_from_string(r.string(method, child(pc, "method")));
+  if (!cm) {
+    r.fail(child(pc, "method"),
+           "expected \"paper\", \"energy\" or \"exact\", got " + describe(method));
+  }
+  return *cm;
+}
+
+PlanSummary read_summary(const Reader& r, const json& summary, const std::string& p) {
+  r.object(summary, p);
+  PlanSummary s;
+  s.time_s = r.number(r.require(summary, p, "time_s"), p + "/time_s");
+  s.distance_m = r.number(r.require(summary, p, "distance_m"), p + "/distance_m");
+  s.energy = r.number(r.require(summary, p, "energy"), p + "/energy");
+  s.min_battery = r.number(r.require(summary, p, "min_battery"), p + "/min_battery");
+  s.recharges = static_cast<int>(r.integer(r.require(summary, p, "recharges"), p + "/recharges", 0,
+                                           std::numeric_limits<int>::max()));
+  s.coarse_steps =
+      static_cast<int>(r.integer(r.require(summary, p, "coarse_steps"), p + "/coarse_steps", 0,
+                                 std::numeric_limits<int>::max()));
+  return s;
+}
+
+/// One member of a fleet plan's `fleet` array; `method` receives its coarse method.
+FleetMember read_member(const Reader& r, const json& j, const std::string& p, Plan& plan) {
+  r.object(j, p);
+  FleetMember f;
+  f.id = r.string(r.require(j, p, "id"), child(p, "id"));
+  f.feasible = r.boolean(r.require(j, p, "feasible"), child(p, "feasible"));
+  if (const json* v = r.find(j, "reason")) f.reason = r.string(*v, child(p, "reason"));
+  const std::string pc = child(p, "coarse");
+  const json* coarse = f.feasible ? &r.require(j, p, "coarse") : r.find(j, "coarse");
+  if (coarse != nullptr) {
+    r.object(*coarse, pc);
+    plan.coarse_method = read_coarse_method(r, *coarse, pc);
+    const std::string pr = child(pc, "route");
+    const json& route = r.array(r.require(*coarse, pc, "route"), pr);
+    for (std::size_t i = 0; i < route.size(); ++i)
+      f.route.push_back(read_route_step(r, route[i], child(pr, i)));
+  }
+  if (const json* traj = r.find(j, "trajectory")) {
+    const std::string pt = child(p, "trajectory");
+    r.array(*traj, pt);
+    for (std::size_t i = 0; i < traj->size(); ++i)
+      f.trajectory.push_back(read_waypoint(r, (*traj)[i], child(pt, i)));
+  } else {
+    plan.coarse_only = true;
+  }
+  const json* summary = f.feasible ? &r.require(j, p, "summary") : r.find(j, "summary");
+  if (summary != nullptr) f.summary = read_summary(r, *summary, child(p, "summary"));
+  return f;
+}
+
+PadHold read_pad_hold(const Reader& r, const json& j, const std::string& p) {
+  r.object(j, p);
+  PadHold h;
+  const std::string pc = child(p, "cell");
+  const json& cell = r.require(j, p, "cell");
+  if (!cell.is_array() || cell.size() != 2) {
+    r.fail(pc, "expected a macro cell [row, col], got " + describe(cell));
+  }
+  h.cell.row = r.int32(cell[0], child(pc, 0));
+  h.cell.col = r.int32(cell[1], child(pc, 1));
+  h.pad = static_cast<int>(
+      r.integer(r.require(j, p, "pad"), child(p, "pad"), 0, std::numeric_limits<int>::max()));
+  h.uav = r.string(r.require(j, p, "uav"), child(p, "uav"));
+  h.from_s = r.number(r.require(j, p, "from_s"), child(p, "from_s"));
+  h.to_s = r.number(r.require(j, p, "to_s"), child(p, "to_s"));
+  return h;
+}
+
+/// The fleet plan's own fields (SPEC "Several UAVs"): fleet, summary, pads, notes.
+void read_fleet_document(const Reader& r, const json& doc, const json& fleet, Plan& plan) {
+  r.array(fleet, "/fleet");
+  if (fleet.empty()) r.fail("/fleet", "expected at least one UAV, got []");
+  for (std::size_t i = 0; i < fleet.size(); ++i)
+    plan.fleet.push_back(read_member(r, fleet[i], child("/fleet", i), plan));
+  const json* summary = plan.feasible ? &r.require(doc, "", "summary") : r.find(doc, "summary");
+  if (summary != nullptr) {
+    const std::string p = "/summary";
+    r.object(*summary, p);
+    FleetSummary& s = plan.fleet_summary;
+    s.makespan_s = r.number(r.require(*summary, p, "makespan_s"), p + "/makespan_s");
+    s.sum_time_s = r.number(r.require(*summary, p, "sum_time_s"), p + "/sum_time_s");
+    s.wait_s = r.number(r.require(*summary, p, "wait_s"), p + "/wait_s");
+    if (const json* v = r.find(*summary, "lower_bound_s"))
+      s.lower_bound_s = r.number(*v, p + "/lower_bound_s");
+    if (const json* v = r.find(*summary, "gap_s")) s.gap_s = r.number(*v, p + "/gap_s");
+  }
+  const json* pads = plan.feasible ? &r.require(doc, "", "pads") : r.find(doc, "pads");
+  if (pads != nullptr) {
+    r.array(*pads, "/pads");
+    for (std::size_t i = 0; i < pads->size(); ++i)
+      plan.pads.push_back(read_pad_hold(r, (*pads)[i], child("/pads", i)));
+  }
+  if (const json* notes = r.find(doc, "notes")) {
+    r.array(*notes, "/notes");
+    for (std::size_t i = 0; i < notes->size(); ++i)
+      plan.notes.push_back(r.string((*notes)[i], child("/notes", i)));
+  }
+}
+
+/// The project's extras after SPEC's fields: "fine" {"method"} and "seed".
+void read_extras(const Reader& r, const json& doc, Plan& plan) {
+  if (const json* fine = r.find(doc, "fine")) {
+    r.object(*fine, "/fine");
+    if (const json* m = r.find(*fine, "method")) {
+      const auto fm = mission::fine_method_from_string(r.string(*m, "/fine/method"));
+      if (!fm) r.fail("/fine/method", "expected \"q\" or \"exact\", got " + describe(*m));
+      plan.fine_method = *fm;
+    }
+  }
+  if (const json* seed = r.find(doc, "seed")) plan.seed = r.unsigned_integer(*seed, "/seed");
 }
 
 Plan read_document(const Reader& r, const json& doc) {
@@ -119,6 +241,11 @@ Plan read_document(const Reader& r, const json& doc) {
   plan.mission = r.string(r.require(doc, "", "mission"), "/mission");
   plan.feasible = r.boolean(r.require(doc, "", "feasible"), "/feasible");
   if (const json* v = r.find(doc, "reason")) plan.reason = r.string(*v, "/reason");
+  if (const json* fleet = r.find(doc, "fleet")) {
+    read_fleet_document(r, doc, *fleet, plan);
+    read_extras(r, doc, plan);
+    return plan;
+  }
 
   // An infeasible plan may stop after its reason; a feasible one needs coarse and summary.
   const json* coarse = plan.feasible ? &r.require(doc, "", "coarse") : r.find(doc, "coarse");
@@ -170,21 +297,160 @@ Plan read_document(const Reader& r, const json& doc) {
                                    std::numeric_limits<int>::max()));
   }
 
-  if (const json* fine = r.find(doc, "fine")) {
-    r.object(*fine, "/fine");
-    if (const json* m = r.find(*fine, "method")) {
-      const auto fm = mission::fine_method_from_string(r.string(*m, "/fine/method"));
-      if (!fm) r.fail("/fine/method", "expected \"q\" or \"exact\", got " + describe(*m));
-      plan.fine_method = *fm;
-    }
-  }
-  if (const json* seed = r.find(doc, "seed")) plan.seed = r.unsigned_integer(*seed, "/seed");
+  read_extras(r, doc, plan);
   return plan;
+}
+
+// The fleet layout (docs/fleet.md): the same route step / waypoint lines as a one-UAV plan,
+// nested one level deeper under "fleet".
+void write_route(Writer& w, const std::vector<RouteStep>& route, const std::string& base,
+                 const char* indent) {
+  w.raw("[");
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const RouteStep& s = route[i];
+    w.raw(i == 0 ? "\n" : ",\n");
+    w.raw(indent);
+    w.raw("{\"cell\": [");
+    w.integer(s.cell.row);
+    w.raw(", ");
+    w.integer(s.cell.col);
+    w.raw("], \"battery\": ");
+    w.number(s.battery, idx(base.c_str(), i, "battery"));
+    if (s.recharge) w.raw(", \"recharge\": true");
+    w.raw("}");
+  }
+  w.raw("]");
+}
+
+void write_waypoints(Writer& w, const std::vector<Waypoint>& traj, const std::string& base,
+                     const char* indent) {
+  w.raw("[");
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    const Waypoint& p = traj[i];
+    w.raw(i == 0 ? "\n" : ",\n");
+    w.raw(indent);
+    w.raw("{\"t_s\": ");
+    w.number(p.t_s, idx(base.c_str(), i, "t_s"));
+    w.raw(", \"position_m\": [");
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      if (k > 0) w.raw(", ");
+      w.number(p.position_m[k], idx(base.c_str(), i, "position_m") + "/" + std::to_string(k));
+    }
+    w.raw("], \"battery\": ");
+    w.number(p.battery, idx(base.c_str(), i, "battery"));
+    if (p.wait_s != 0.0) {
+      w.raw(", \"wait_s\": ");
+      w.number(p.wait_s, idx(base.c_str(), i, "wait_s"));
+    }
+    if (p.event != WaypointEvent::none) {
+      w.raw(", \"event\": \"");
+      w.raw(to_string(p.event));
+      w.raw("\"");
+    }
+    w.raw("}");
+  }
+  w.raw("]");
+}
+
+void write_summary(Writer& w, const PlanSummary& s, const std::string& p) {
+  w.raw("{\"time_s\": ");
+  w.number(s.time_s, p + "/time_s");
+  w.raw(", \"distance_m\": ");
+  w.number(s.distance_m, p + "/distance_m");
+  w.raw(", \"energy\": ");
+  w.number(s.energy, p + "/energy");
+  w.raw(", \"min_battery\": ");
+  w.number(s.min_battery, p + "/min_battery");
+  w.raw(", \"recharges\": ");
+  w.integer(s.recharges);
+  w.raw(", \"coarse_steps\": ");
+  w.integer(s.coarse_steps);
+  w.raw("}");
+}
+
+std::string fleet_plan_to_json(const Plan& plan) {
+  Writer w;
+  w.raw("{\n  \"mission\": ");
+  w.string(plan.mission);
+  w.raw(",\n  \"feasible\": ");
+  w.boolean(plan.feasible);
+  if (!plan.feasible || !plan.reason.empty()) {
+    w.raw(",\n  \"reason\": ");
+    w.string(plan.reason);
+  }
+  w.raw(",\n  \"fleet\": [");
+  for (std::size_t u = 0; u < plan.fleet.size(); ++u) {
+    const FleetMember& f = plan.fleet[u];
+    const std::string pu = "/fleet/" + std::to_string(u);
+    w.raw(u == 0 ? "\n    {\"id\": " : ",\n    {\"id\": ");
+    w.string(f.id);
+    w.raw(", \"feasible\": ");
+    w.boolean(f.feasible);
+    if (!f.feasible || !f.reason.empty()) {
+      w.raw(", \"reason\": ");
+      w.string(f.reason);
+    }
+    w.raw(",\n     \"coarse\": {\"method\": ");
+    w.string(mission::to_string(plan.coarse_method));
+    w.raw(", \"route\": ");
+    write_route(w, f.route, pu + "/coarse/route", "       ");
+    w.raw("}");
+    if (!plan.coarse_only) {
+      w.raw(",\n     \"trajectory\": ");
+      write_waypoints(w, f.trajectory, pu + "/trajectory", "       ");
+    }
+    w.raw(",\n     \"summary\": ");
+    write_summary(w, f.summary, pu + "/summary");
+    w.raw("}");
+  }
+  w.raw(plan.fleet.empty() ? "]" : "\n  ]");
+  const FleetSummary& s = plan.fleet_summary;
+  w.raw(",\n  \"summary\": {\"makespan_s\": ");
+  w.number(s.makespan_s, "/summary/makespan_s");
+  w.raw(", \"sum_time_s\": ");
+  w.number(s.sum_time_s, "/summary/sum_time_s");
+  w.raw(", \"wait_s\": ");
+  w.number(s.wait_s, "/summary/wait_s");
+  w.raw(", \"lower_bound_s\": ");
+  w.number(s.lower_bound_s, "/summary/lower_bound_s");
+  w.raw(", \"gap_s\": ");
+  w.number(s.gap_s, "/summary/gap_s");
+  w.raw("},\n  \"pads\": [");
+  for (std::size_t i = 0; i < plan.pads.size(); ++i) {
+    const PadHold& h = plan.pads[i];
+    w.raw(i == 0 ? "\n    {\"cell\": [" : ",\n    {\"cell\": [");
+    w.integer(h.cell.row);
+    w.raw(", ");
+    w.integer(h.cell.col);
+    w.raw("], \"pad\": ");
+    w.integer(h.pad);
+    w.raw(", \"uav\": ");
+    w.string(h.uav);
+    w.raw(", \"from_s\": ");
+    w.number(h.from_s, idx("/pads", i, "from_s"));
+    w.raw(", \"to_s\": ");
+    w.number(h.to_s, idx("/pads", i, "to_s"));
+    w.raw("}");
+  }
+  w.raw(plan.pads.empty() ? "]" : "\n  ]");
+  w.raw(",\n  \"notes\": [");
+  for (std::size_t i = 0; i < plan.notes.size(); ++i) {
+    w.raw(i == 0 ? "\n    " : ",\n    ");
+    w.string(plan.notes[i]);
+  }
+  w.raw(plan.notes.empty() ? "]" : "\n  ]");
+  w.raw(",\n  \"fine\": {\"method\": ");
+  w.string(mission::to_string(plan.fine_method));
+  w.raw("},\n  \"seed\": ");
+  w.integer(plan.seed);
+  w.raw("\n}\n");
+  return std::move(w.out);
 }
 
 }  // namespace
 
 std::string plan_to_json(const Plan& plan) {
+  if (plan.is_fleet()) return fleet_plan_to_json(plan);
   Writer w;
   w.raw("{\n  \"mission\": ");
   w.string(plan.mission);
@@ -227,6 +493,10 @@ std::string plan_to_json(const Plan& plan) {
       }
       w.raw("], \"battery\": ");
       w.number(p.battery, idx("/trajectory", i, "battery"));
+      if (p.wait_s != 0.0) {
+        w.raw(", \"wait_s\": ");
+        w.number(p.wait_s, idx("/trajectory", i, "wait_s"));
+      }
       if (p.event != WaypointEvent::none) {
         w.raw(", \"event\": \"");
         w.raw(to_string(p.event));

@@ -1,5 +1,5 @@
 uavplan_add_test(test_mission_io
-  SOURCES mission_io_test.cpp default_mission_test.cpp geo_mission_test.cpp
+  SOURCES mission_io_test.cpp default_mission_test.cpp geo_mission_test.cpp fleet_mission_test.cpp
   LIBS uavplan::mission uavplan::channel uavplan::geometry nlohmann_json::nlohmann_json)
 uavplan_add_test(test_geo SOURCES geo_test.cpp LIBS uavplan::mission)
 uavplan_add_test(test_station_file SOURCES station_file_test.cpp LIBS uavplan::mission)

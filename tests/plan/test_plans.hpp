@@ -113,4 +113,41 @@ inline Plan small_coarse_plan() {
   return p;
 }
 
+/// A two-UAV fleet plan (docs/fleet.md): "a" flies small_plan's trajectory; "b" starts at the
+/// same pad 5 s later, waits 6 s on it (its pad is held [5, 11]) and hovers 4 s at a `wait`
+/// waypoint before landing next to "a". Holds: a's start pad [0, 0], b's [5, 11], a's recharge
+/// pad [21, 27] (recharge_s 5 plus 1 s on the pad), destinations to the makespan.
+inline Plan small_fleet_plan() {
+  const Plan one = small_plan();
+  Plan p;
+  p.mission = "small-fleet";
+  p.feasible = true;
+  p.coarse_method = mission::CoarseMethod::exact;
+  p.fine_method = mission::FineMethod::exact;
+  p.seed = 7;
+  FleetMember a{"a", true, "", one.route, one.trajectory, one.summary};
+  a.trajectory[3].wait_s = 1.0;
+  for (std::size_t i = 4; i < a.trajectory.size(); ++i) a.trajectory[i].t_s += 1.0;
+  a.summary.time_s = 50.0;
+  FleetMember b;
+  b.id = "b";
+  b.feasible = true;
+  b.route = {{{0, 0}, 1.0, false}, {{0, 1}, 0.9, false}};
+  b.trajectory = {wp(5.0, 50, 50, 0, 1.0, WaypointEvent::takeoff), wp(12.0, 50, 50, 10, 0.985),
+                  wp(22.0, 150, 50, 10, 0.885, WaypointEvent::wait),
+                  wp(27.0, 150, 50, 0, 0.825, WaypointEvent::land)};
+  b.trajectory[0].wait_s = 6.0;
+  b.trajectory[2].wait_s = 4.0;
+  b.summary = {27.0, 120.0, 0.175, 0.825, 0, 1};
+  p.fleet = {a, b};
+  p.fleet_summary = {50.0, 77.0, 11.0, 75.0, 2.0};
+  p.pads = {{{0, 0}, 0, "a", 0.0, 0.0},
+            {{0, 0}, 0, "b", 5.0, 11.0},
+            {{0, 1}, 0, "b", 27.0, 50.0},
+            {{0, 2}, 0, "a", 21.0, 27.0},
+            {{2, 2}, 0, "a", 50.0, 50.0}};
+  p.notes = {"lower bound: the sum of single-UAV optima, pads ignored"};
+  return p;
+}
+
 }  // namespace uavplan::plan::testing
