@@ -1,0 +1,577 @@
+// coarse/fleet — CBS over pad holds with an exact time-expanded single-UAV low level.
+#include "coarse/fleet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_set>
+
+#include "coarse/exact.hpp"
+
+namespace uavplan::coarse {
+
+int to_ticks(double seconds, double tick_s) {
+  if (!(seconds > 0.0)) return 0;
+  return static_cast<int>(std::ceil(seconds / tick_s - 1e-9));
+}
+
+int FleetPath::wait_ticks(int recharge_ticks) const {
+  int w = 0;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const FleetStop& s = stops[i];
+    if (i + 1 == stops.size()) {
+      w += s.hover_before;
+      break;
+    }
+    const int stay = s.leave_tick - s.arrive_tick;
+    w += s.recharge ? std::max(0, stay - recharge_ticks) : stay;
+  }
+  return w;
+}
+
+int FleetPath::hover_ticks() const {
+  int h = 0;
+  for (const FleetStop& s : stops) h += s.hover_before + s.hover_after;
+  return h;
+}
+
+namespace {
+
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+/// Everything the low level needs about one UAV, computed once.
+struct AgentModel {
+  const MacroMap* map{nullptr};
+  int n{0};                  ///< cells
+  int r{0};                  ///< recharge ticks
+  int t0{0};                 ///< departure tick
+  int dmax{1};               ///< longest move in ticks
+  double hover{0.0};         ///< battery per tick of hover
+  std::vector<int> station;  ///< per cell: station slot or -1 (pads > 0, a station of this map)
+  int stations{0};
+  std::vector<int> move_ticks;  ///< per (cell, move)
+  int states() const { return n + stations * (r + 1); }
+  int air(int cell) const { return cell; }
+  int pad(int cell, int p) const {
+    return n + station[static_cast<std::size_t>(cell)] * (r + 1) + p;
+  }
+};
+
+AgentModel make_model(const FleetProblem& p, std::size_t agent) {
+  const FleetAgent& a = p.agents[agent];
+  AgentModel m;
+  m.map = &a.map;
+  m.n = a.map.num_cells();
+  m.r = to_ticks(a.map.recharge_s(), p.tick_s);
+  m.t0 = to_ticks(a.depart_s, p.tick_s);
+  m.hover = p.hover_energy_per_s * p.tick_s;
+  m.station.assign(static_cast<std::size_t>(m.n), -1);
+  const int dest = a.map.index(a.map.destination());
+  for (int i = 0; i < m.n; ++i) {
+    const Cell c = a.map.cell(i);
+    if (i != dest && a.map.is_power_station(c) && p.pads[static_cast<std::size_t>(i)] > 0) {
+      m.station[static_cast<std::size_t>(i)] = m.stations++;
+    }
+  }
+  m.move_ticks.assign(static_cast<std::size_t>(m.n) * kNumMoves, 0);
+  for (int i = 0; i < m.n; ++i) {
+    for (Move mv : kAllMoves) {
+      const Cell c = a.map.cell(i);
+      if (!a.map.open(c, mv)) continue;
+      const int d = std::max(1, to_ticks(a.map.time_s(c, mv), p.tick_s));
+      m.move_ticks[static_cast<std::size_t>(i) * kNumMoves + static_cast<std::size_t>(mv)] = d;
+      m.dmax = std::max(m.dmax, d);
+    }
+  }
+  return m;
+}
+
+std::int64_t key(int cell, int tick) {
+  return (static_cast<std::int64_t>(cell) << 32) | static_cast<std::uint32_t>(tick);
+}
+
+/// One tick of the time-expanded graph: the fullest battery per state and where it came from.
+struct Layer {
+  std::vector<double> battery;
+  std::vector<std::int64_t> parent;  ///< tick · states + state, −1 at the origin
+};
+
+/// The time-expanded label search (module comment); horizon = last tick looked at.
+FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constraints,
+                 const std::vector<int>& full_from, int horizon) {
+  const MacroMap& map = *m.map;
+  const int S = m.states();
+  const double floor_b = map.min_battery() - kBatteryTol;
+  std::unordered_set<std::int64_t> blocked;
+  std::vector<int> last_blocked(static_cast<std::size_t>(m.n), -1);
+  for (const PadConstraint& c : constraints) {
+    blocked.insert(key(c.cell, c.tick));
+    int& lb = last_blocked[static_cast<std::size_t>(c.cell)];
+    lb = std::max(lb, c.tick);
+  }
+  auto full = [&](int cell) {
+    return full_from.empty() ? kForever : full_from[static_cast<std::size_t>(cell)];
+  };
+  // Staying on cell's pad during [t, t + 1).
+  auto may_hold = [&](int cell, int t) {
+    return t < full(cell) && blocked.count(key(cell, t)) == 0;
+  };
+  const int dest = map.index(map.destination());
+  const bool dest_ever = full(dest) == kForever;
+  const int start = map.index(map.start());
+
+  std::vector<Layer> layers;
+  auto layer = [&](int t) -> Layer& {
+    const auto i = static_cast<std::size_t>(t - m.t0);
+    while (layers.size() <= i) {
+      layers.push_back({std::vector<double>(static_cast<std::size_t>(S), kNone),
+                        std::vector<std::int64_t>(static_cast<std::size_t>(S), -1)});
+    }
+    return layers[i];
+  };
+  auto relax = [&](int t, int s, double b, std::int64_t from) {
+    if (t > horizon || b < floor_b) return;
+    Layer& l = layer(t);
+    if (b > l.battery[static_cast<std::size_t>(s)] + kBatteryTol) {
+      l.battery[static_cast<std::size_t>(s)] = b;
+      l.parent[static_cast<std::size_t>(s)] = from;
+    }
+  };
+  // 1. The start: on its pad (charged) at the departure tick.
+  FleetPath out;
+  if (m.station[static_cast<std::size_t>(start)] < 0) {
+    out.reason = "its start " + to_string(map.start()) + " has no pad";
+    return out;
+  }
+  relax(m.t0, m.pad(start, m.r), 1.0, -1);
+  std::int64_t found = -1;
+  for (int t = m.t0; t <= horizon && found < 0; ++t) {
+    if (static_cast<std::size_t>(t - m.t0) >= layers.size()) break;  // nothing alive any more
+    // 2. Air states first: they may take a pad within the same tick.
+    for (int cell = 0; cell < m.n && found < 0; ++cell) {
+      const double b = layer(t).battery[static_cast<std::size_t>(cell)];
+      if (b == kNone) continue;
+      const std::int64_t self = static_cast<std::int64_t>(t - m.t0) * S + cell;
+      if (cell == dest && dest_ever && t > last_blocked[static_cast<std::size_t>(dest)]) {
+        found = self;  // 3. The first tick the destination is reached and landable: optimal.
+        break;
+      }
+      if (m.station[static_cast<std::size_t>(cell)] >= 0) {
+        relax(t, m.pad(cell, 0), m.r == 0 ? 1.0 : b, self);
+      }
+      relax(t + 1, cell, b - m.hover, self);
+      const Cell c = map.cell(cell);
+      for (Move mv : kAllMoves) {
+        const int d =
+            m.move_ticks[static_cast<std::size_t>(cell) * kNumMoves + static_cast<std::size_t>(mv)];
+        if (d == 0) continue;
+        const Cell c1 = neighbour(c, mv);
+        if (map.is_no_fly(c1)) continue;
+        relax(t + d, map.index(c1), b - map.energy(c, mv), self);
+      }
+    }
+    if (found >= 0) break;
+    // 4. Pad states: stay (free; charged after r ticks), leave to hover, or fly on.
+    for (int cell = 0; cell < m.n; ++cell) {
+      if (m.station[static_cast<std::size_t>(cell)] < 0) continue;
+      for (int p = 0; p <= m.r; ++p) {
+        const int s = m.pad(cell, p);
+        const double b = layer(t).battery[static_cast<std::size_t>(s)];
+        if (b == kNone) continue;
+        const std::int64_t self = static_cast<std::int64_t>(t - m.t0) * S + s;
+        if (may_hold(cell, t)) {
+          const int p1 = std::min(p + 1, m.r);
+          relax(t + 1, m.pad(cell, p1), p1 >= m.r ? 1.0 : b, self);
+        }
+        relax(t + 1, cell, b - m.hover, self);
+        const Cell c = map.cell(cell);
+        for (Move mv : kAllMoves) {
+          const int d = m.move_ticks[static_cast<std::size_t>(cell) * kNumMoves +
+                                     static_cast<std::size_t>(mv)];
+          if (d == 0) continue;
+          const Cell c1 = neighbour(c, mv);
+          if (map.is_no_fly(c1)) continue;
+          relax(t + d, map.index(c1), b - map.energy(c, mv), self);
+        }
+      }
+    }
+  }
+  if (found < 0) {
+    out.reason = "no schedule within " + std::to_string(horizon - m.t0) +
+                 " ticks around the pads other UAVs hold";
+    return out;
+  }
+  // 5. Reconstruct, then fold the chain of (tick, state) into stops.
+  std::vector<std::pair<int, int>> chain;  // (tick, state)
+  for (std::int64_t g = found; g >= 0;) {
+    const int t = static_cast<int>(g / S) + m.t0;
+    const int s = static_cast<int>(g % S);
+    chain.emplace_back(t, s);
+    g = layers[static_cast<std::size_t>(t - m.t0)].parent[static_cast<std::size_t>(s)];
+  }
+  std::reverse(chain.begin(), chain.end());
+  auto cell_of = [&](int s) {
+    if (s < m.n) return s;
+    const int slot = (s - m.n) / (m.r + 1);
+    for (int c = 0; c < m.n; ++c)
+      if (m.station[static_cast<std::size_t>(c)] == slot) return c;
+    return -1;
+  };
+  auto battery_at = [&](int t, int s) {
+    return layers[static_cast<std::size_t>(t - m.t0)].battery[static_cast<std::size_t>(s)];
+  };
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    const auto [t, s] = chain[i];
+    const int c = cell_of(s);
+    const bool on_pad = s >= m.n;
+    const bool new_stop = out.stops.empty() || out.stops.back().cell != map.cell(c);
+    if (new_stop) {
+      FleetStop st;
+      st.cell = map.cell(c);
+      st.arrive_tick = t;
+      st.leave_tick = t;
+      st.battery = i == 0 ? 1.0 : battery_at(t, s);
+      if (on_pad) {
+        // Arrived on the pad only at the start; elsewhere the pad state follows an air state.
+        st.hold_from = t;
+        st.hold_to = t;
+      }
+      out.stops.push_back(st);
+      continue;
+    }
+    FleetStop& st = out.stops.back();
+    const auto [tp, sp] = chain[i - 1];
+    const bool was_pad = sp >= m.n;
+    if (!was_pad && on_pad) {  // took the pad
+      st.hold_from = t;
+      st.hold_to = t;
+      if (battery_at(t, s) > battery_at(tp, sp) + kBatteryTol || m.r == 0) st.recharge = true;
+    } else if (was_pad && on_pad) {  // stayed a tick
+      st.hold_to = t;
+      if (battery_at(t, s) > battery_at(tp, sp) + kBatteryTol) st.recharge = true;
+    } else if (!on_pad) {  // hovered a tick (from the air or leaving the pad)
+      if (st.hold_from >= 0) {
+        ++st.hover_after;
+      } else {
+        ++st.hover_before;
+      }
+    }
+    st.leave_tick = t;
+  }
+  if (!out.stops.empty()) {
+    out.stops.front().recharge = false;
+    FleetStop& last = out.stops.back();
+    last.leave_tick = last.arrive_tick + last.hover_before;
+    last.hold_from = last.leave_tick;  // landed: the destination pad for ever
+    last.hold_to = kForever;
+    out.arrival_tick = last.hold_from;
+  }
+  out.feasible = true;
+  return out;
+}
+
+/// Per UAV, cached: its model and its free duration (arrival alone − departure).
+struct Context {
+  const FleetProblem& p;
+  std::vector<AgentModel> models;
+  std::vector<FleetPath> free_paths;
+  std::int64_t low_level_calls{0};
+
+  explicit Context(const FleetProblem& problem) : p(problem) {
+    for (std::size_t a = 0; a < p.agents.size(); ++a) models.push_back(make_model(p, a));
+    for (std::size_t a = 0; a < p.agents.size(); ++a) free_paths.push_back(free_path(a));
+  }
+
+  FleetPath free_path(std::size_t a) {
+    const AgentModel& m = models[a];
+    const Route exact = solve_exact(*m.map);
+    if (!exact.feasible) {
+      FleetPath f;
+      f.reason = exact.reason;
+      return f;
+    }
+    // Without constraints an optimal path never waits: its arrival is bounded by the exact
+    // route's moves and recharges (in ticks), so that horizon is safe.
+    int bound = m.t0;
+    for (std::size_t i = 1; i < exact.steps.size(); ++i) bound += m.dmax;
+    bound += static_cast<int>(exact.steps.size()) * (m.r + 1) + 1;
+    ++low_level_calls;
+    return search(m, {}, {}, bound);
+  }
+
+  FleetPath plan(std::size_t a, const std::vector<PadConstraint>& cons,
+                 const std::vector<int>& full_from) {
+    const AgentModel& m = models[a];
+    if (!free_paths[a].feasible) return free_paths[a];
+    int latest = m.t0;
+    for (const PadConstraint& c : cons) latest = std::max(latest, c.tick + 1);
+    for (int f : full_from)
+      if (f != kForever) latest = std::max(latest, f);
+    const int free_ticks = free_paths[a].arrival_tick - m.t0;
+    const int slack =
+        p.horizon_slack_ticks > 0 ? p.horizon_slack_ticks : 4 * free_ticks + 4 * m.r + 64;
+    ++low_level_calls;
+    return search(m, cons, full_from, latest + slack);
+  }
+};
+
+int cost_of(const FleetProblem& p, const std::vector<FleetPath>& paths) {
+  int sum = 0, mk = 0;
+  for (const FleetPath& f : paths) {
+    sum += f.arrival_tick;
+    mk = std::max(mk, f.arrival_tick);
+  }
+  return p.objective == FleetObjective::makespan ? mk : sum;
+}
+
+struct Hold {
+  int from, to, agent;
+};
+
+/// Holds per cell (only non-empty ones).
+std::vector<std::vector<Hold>> holds_by_cell(const FleetProblem& p,
+                                             const std::vector<FleetPath>& paths) {
+  std::vector<std::vector<Hold>> by(p.pads.size());
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    const MacroMap& map = p.agents[a].map;
+    for (const FleetStop& s : paths[a].stops) {
+      if (s.hold_from < 0 || s.hold_to <= s.hold_from) continue;
+      by[static_cast<std::size_t>(map.index(s.cell))].push_back(
+          {s.hold_from, s.hold_to, static_cast<int>(a)});
+    }
+  }
+  return by;
+}
+
+/// First overloaded instant and the number of overloaded (cell, instant) pairs.
+PadConflict find_conflict(const FleetProblem& p, const std::vector<FleetPath>& paths, int* count) {
+  PadConflict best;
+  int n = 0;
+  const auto by = holds_by_cell(p, paths);
+  for (std::size_t c = 0; c < by.size(); ++c) {
+    const auto& hs = by[c];
+    const int cap = p.pads[c];
+    if (static_cast<int>(hs.size()) <= cap) continue;
+    for (const Hold& h : hs) {
+      std::vector<int> at;
+      for (const Hold& o : hs)
+        if (o.from <= h.from && h.from < o.to) at.push_back(o.agent);
+      if (static_cast<int>(at.size()) <= cap) continue;
+      ++n;
+      if (!best.found || h.from < best.tick ||
+          (h.from == best.tick && static_cast<int>(c) < best.cell)) {
+        std::sort(at.begin(), at.end());
+        at.resize(static_cast<std::size_t>(cap) + 1);
+        best = {true, static_cast<int>(c), h.from, at};
+      }
+    }
+  }
+  if (count != nullptr) *count = n;
+  return best;
+}
+
+void check_problem(const FleetProblem& p) {
+  if (p.agents.empty()) throw std::invalid_argument("coarse::solve_fleet: an empty fleet");
+  if (!(p.tick_s > 0.0) || !std::isfinite(p.tick_s))
+    throw std::invalid_argument("coarse::solve_fleet: tick_s must be > 0");
+  const int n = p.agents.front().map.num_cells();
+  for (const FleetAgent& a : p.agents) {
+    if (a.map.rows() != p.agents.front().map.rows() || a.map.cols() != p.agents.front().map.cols())
+      throw std::invalid_argument("coarse::solve_fleet: maps of different sizes");
+    if (!(a.depart_s >= 0.0) || !std::isfinite(a.depart_s))
+      throw std::invalid_argument("coarse::solve_fleet: depart_s must be ≥ 0");
+  }
+  if (static_cast<int>(p.pads.size()) != n)
+    throw std::invalid_argument("coarse::solve_fleet: one pad count per cell expected");
+  for (const FleetAgent& a : p.agents) {
+    for (Cell c : {a.map.start(), a.map.destination()}) {
+      if (p.pads[static_cast<std::size_t>(a.map.index(c))] < 1)
+        throw std::invalid_argument("coarse::solve_fleet: start / destination " + to_string(c) +
+                                    " without a pad");
+    }
+  }
+}
+
+/// Point constraints and for-ever blocks for one UAV from the holds of the UAVs planned
+/// before it (prioritized planning): a (cell, tick) is blocked when its pads are all held.
+void reservations(const FleetProblem& p, const std::vector<FleetPath>& planned,
+                  std::vector<PadConstraint>& cons, std::vector<int>& full_from) {
+  cons.clear();
+  full_from.assign(p.pads.size(), kForever);
+  const auto by = holds_by_cell(p, planned);
+  for (std::size_t c = 0; c < by.size(); ++c) {
+    const auto& hs = by[c];
+    if (hs.empty()) continue;
+    const int cap = p.pads[c];
+    // Parked UAVs (to = for ever): the cell is full for ever from the cap-th one's landing.
+    std::vector<int> parked;
+    int lo = kForever, hi = 0;
+    for (const Hold& h : hs) {
+      lo = std::min(lo, h.from);
+      if (h.to == kForever) {
+        parked.push_back(h.from);
+      } else {
+        hi = std::max(hi, h.to);
+      }
+    }
+    std::sort(parked.begin(), parked.end());
+    if (static_cast<int>(parked.size()) >= cap) {
+      full_from[c] = parked[static_cast<std::size_t>(cap) - 1];
+    }
+    const int end = std::min(full_from[c], std::max(hi, parked.empty() ? 0 : parked.back() + 1));
+    for (int t = lo; t < end; ++t) {
+      int k = 0;
+      for (const Hold& h : hs) k += (h.from <= t && t < h.to) ? 1 : 0;
+      if (k >= cap) cons.push_back({static_cast<int>(c), t});
+    }
+  }
+}
+
+}  // namespace
+
+FleetPath plan_fleet_agent(const FleetProblem& p, std::size_t agent,
+                           const std::vector<PadConstraint>& constraints,
+                           const std::vector<int>& full_from) {
+  check_problem(p);
+  if (agent >= p.agents.size()) throw std::invalid_argument("coarse::plan_fleet_agent: no agent");
+  Context ctx(p);
+  return ctx.plan(agent, constraints, full_from);
+}
+
+PadConflict first_pad_conflict(const FleetProblem& p, const std::vector<FleetPath>& paths) {
+  return find_conflict(p, paths, nullptr);
+}
+
+FleetResult solve_fleet(const FleetProblem& p) {
+  check_problem(p);
+  Context ctx(p);
+  FleetResult res;
+  const std::size_t k = p.agents.size();
+  // 1. Alone: the lower bound, and the reason of a UAV that cannot fly even alone.
+  for (std::size_t a = 0; a < k; ++a) {
+    const FleetPath& f = ctx.free_paths[a];
+    if (!f.feasible) {
+      res.reason = "UAV " + std::to_string(a) + ": " + f.reason;
+      res.paths = ctx.free_paths;
+      return res;
+    }
+    res.lower_bound_ticks.push_back(f.arrival_tick);
+  }
+  // 2. CBS: nodes hold one re-planned path and the constraint that caused it.
+  struct Node {
+    int parent;
+    int agent;
+    PadConstraint constraint;
+    FleetPath path;
+    int cost;
+  };
+  std::vector<Node> nodes;
+  nodes.push_back({-1, -1, {}, {}, cost_of(p, ctx.free_paths)});
+  auto paths_of = [&](int id) {
+    std::vector<FleetPath> out = ctx.free_paths;
+    std::vector<std::uint8_t> set(k, 0);
+    for (int n = id; n > 0; n = nodes[static_cast<std::size_t>(n)].parent) {
+      const Node& nd = nodes[static_cast<std::size_t>(n)];
+      const auto a = static_cast<std::size_t>(nd.agent);
+      if (set[a] == 0) {
+        out[a] = nd.path;
+        set[a] = 1;
+      }
+    }
+    return out;
+  };
+  auto constraints_of = [&](int id, int agent) {
+    std::vector<PadConstraint> out;
+    for (int n = id; n > 0; n = nodes[static_cast<std::size_t>(n)].parent) {
+      const Node& nd = nodes[static_cast<std::size_t>(n)];
+      if (nd.agent == agent) out.push_back(nd.constraint);
+    }
+    return out;
+  };
+  using Entry = std::tuple<int, int, int>;  // cost, overloads, node: least first
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  {
+    int overloads = 0;
+    (void)find_conflict(p, ctx.free_paths, &overloads);
+    open.emplace(nodes[0].cost, overloads, 0);
+  }
+  int solution = -1;
+  while (!open.empty()) {
+    if (res.stats.cbs_nodes >= p.max_nodes) break;
+    const int id = std::get<2>(open.top());
+    open.pop();
+    ++res.stats.cbs_nodes;
+    const std::vector<FleetPath> paths = paths_of(id);
+    const PadConflict conflict = find_conflict(p, paths, nullptr);
+    if (!conflict.found) {
+      solution = id;
+      break;
+    }
+    for (int a : conflict.agents) {
+      std::vector<PadConstraint> cons = constraints_of(id, a);
+      const PadConstraint added{conflict.cell, conflict.tick};
+      cons.push_back(added);
+      FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, {});
+      if (!f.feasible) continue;
+      std::vector<FleetPath> child = paths;
+      child[static_cast<std::size_t>(a)] = f;
+      int overloads = 0;
+      (void)find_conflict(p, child, &overloads);
+      nodes.push_back({id, a, added, std::move(f), cost_of(p, child)});
+      ++res.stats.cbs_generated;
+      open.emplace(nodes.back().cost, overloads, static_cast<int>(nodes.size()) - 1);
+    }
+  }
+  res.stats.low_level_calls = ctx.low_level_calls;
+  if (solution >= 0) {
+    res.paths = paths_of(solution);
+    res.stats.optimal = true;
+    for (int n = solution; n > 0; n = nodes[static_cast<std::size_t>(n)].parent)
+      ++res.stats.conflicts_resolved;
+  } else if (open.empty()) {
+    // CBS explored every node: no schedule exists in the model.
+    res.reason =
+        "no schedule lets every UAV through the pads: conflict-based search proved it "
+        "(every UAV can fly alone)";
+    res.paths = ctx.free_paths;
+    return res;
+  } else {
+    // 3. Node limit: prioritized planning, shortest single-UAV optimum first.
+    res.stats.fallback = true;
+    std::vector<std::size_t> order(k);
+    for (std::size_t a = 0; a < k; ++a) order[a] = a;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return res.lower_bound_ticks[x] < res.lower_bound_ticks[y];
+    });
+    std::vector<FleetPath> planned;  // indexed like the fleet; empty paths hold nothing
+    planned.resize(k);
+    std::vector<PadConstraint> cons;
+    std::vector<int> full_from;
+    for (std::size_t a : order) {
+      reservations(p, planned, cons, full_from);
+      FleetPath f = ctx.plan(a, cons, full_from);
+      if (!f.feasible) {
+        res.reason = "UAV " + std::to_string(a) +
+                     ": prioritized planning (CBS stopped at its node limit of " +
+                     std::to_string(p.max_nodes) + ") found " + f.reason;
+        res.paths = ctx.free_paths;
+        res.stats.low_level_calls = ctx.low_level_calls;
+        return res;
+      }
+      planned[a] = std::move(f);
+    }
+    res.paths = std::move(planned);
+    res.stats.low_level_calls = ctx.low_level_calls;
+  }
+  res.feasible = true;
+  res.sum_ticks = 0;
+  for (const FleetPath& f : res.paths) {
+    res.sum_ticks += f.arrival_tick;
+    res.makespan_ticks = std::max(res.makespan_ticks, f.arrival_tick);
+  }
+  return res;
+}
+
+}  // namespace uavplan::coarse

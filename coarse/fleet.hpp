@@ -1,0 +1,132 @@
+// coarse/fleet — several UAVs on the coarse level, sharing the pads of power stations (SPEC
+// "Several UAVs sharing power stations", docs/fleet.md): conflict-based search (Sharon, Stern,
+// Felner & Sturtevant, "Conflict-based search for optimal multi-agent pathfinding", AIJ 2015)
+// whose low level is an exact single-UAV search over (cell, battery, time).
+//
+// The model, in whole ticks of tick_s seconds (a move lasts ceil(time_s / tick_s) ticks, a
+// recharge ceil(recharge_s / tick_s), a UAV is on its start pad from ceil(depart_s / tick_s)):
+//  - a UAV is either airborne at a cell (it may hover one tick at a time, paying hover energy)
+//    or on a pad of a station cell (waiting there is free; after the recharge ticks its battery
+//    is 1). It holds the pad from the tick it takes it to the tick it leaves: [from, to).
+//  - on its destination it lands and holds that pad for ever ([arrival, ∞)).
+//  - at every tick, the holds of a cell never outnumber its pads.
+// Objective: least sum of arrival ticks (or least makespan). CBS branches on the first
+// overloaded (cell, tick): for pads + 1 of the UAVs holding then, one child each forbids that
+// UAV to hold the cell's pad during that tick — complete and optimal for this model. The low
+// level is a label-setting search over the time-expanded (cell, mode) graph keeping, per tick
+// and state, the fullest battery (exact: every transition is monotone in the battery). With a
+// node limit reached, the search falls back to prioritized planning (UAVs in the order of their
+// single-UAV optima, each around the pads the earlier ones hold), which is sound but neither
+// complete nor optimal; the result says so.
+//
+// Leaf module: plain C++20. Units: seconds, ticks, full batteries.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "coarse/macro_map.hpp"
+
+namespace uavplan::coarse {
+
+/// One UAV's coarse question: its own map (kinds, costs, its start and destination, recharge_s,
+/// min_battery) and its earliest departure.
+struct FleetAgent {
+  MacroMap map;
+  double depart_s{0.0};
+};
+
+enum class FleetObjective { sum_of_arrivals, makespan };
+
+/// The fleet's question.
+struct FleetProblem {
+  std::vector<FleetAgent> agents;
+  /// Pads per cell (row-major index, every map has the same grid); 0 where no UAV may stop.
+  std::vector<int> pads;
+  double tick_s{60.0};                     ///< the time quantum of waits and holds
+  double hover_energy_per_s{1.0 / 600.0};  ///< battery a second of hover costs
+  FleetObjective objective{FleetObjective::sum_of_arrivals};
+  std::int64_t max_nodes{20000};  ///< CBS nodes before the prioritized fallback
+  /// Ticks the low level looks ahead beyond the latest constraint (bounds its search).
+  int horizon_slack_ticks{0};  ///< 0 = auto (4 × the UAV's free duration + recharges + 64)
+};
+
+/// One stop of a UAV's schedule: the cell it reaches and what it does there.
+struct FleetStop {
+  Cell cell;
+  int arrive_tick{0};
+  int leave_tick{0};     ///< == arrive_tick when it flies straight on (destination: arrival)
+  double battery{1.0};   ///< on arrival (before any recharge there)
+  int hold_from{-1};     ///< pad hold [hold_from, hold_to) in ticks; -1 when none
+  int hold_to{-1};       ///< kForever at the destination
+  int hover_before{0};   ///< ticks hovered at the cell before taking its pad (or leaving)
+  int hover_after{0};    ///< ticks hovered after leaving its pad, before flying on
+  bool recharge{false};  ///< the battery was refilled here
+};
+inline constexpr int kForever = std::numeric_limits<int>::max();
+
+/// One UAV's answer.
+struct FleetPath {
+  bool feasible{false};
+  std::string reason;
+  std::vector<FleetStop> stops;  ///< start … destination
+  int arrival_tick{0};
+  /// Ticks spent waiting: on the pad beyond `recharge_ticks` at a recharge (all of it at the
+  /// start and at a stop without recharge) plus every hover tick.
+  int wait_ticks(int recharge_ticks) const;
+  int hover_ticks() const;  ///< hover ticks only
+};
+
+struct FleetStats {
+  std::int64_t cbs_nodes{0};  ///< expanded
+  std::int64_t cbs_generated{0};
+  std::int64_t low_level_calls{0};
+  int conflicts_resolved{0};  ///< branchings on the way to the answer
+  bool optimal{false};        ///< CBS finished: optimal for the model
+  bool fallback{false};       ///< prioritized planning after the node limit
+};
+
+struct FleetResult {
+  bool feasible{false};
+  std::string reason;  ///< names the UAV (agent index) and what blocks it
+  std::vector<FleetPath> paths;
+  std::vector<int> lower_bound_ticks;  ///< per UAV: its arrival alone (pads ignored)
+  int sum_ticks{0};
+  int makespan_ticks{0};
+  FleetStats stats;
+};
+
+/// A forbidden pad hold for one UAV: it must not hold `cell`'s pad during [tick, tick + 1).
+struct PadConstraint {
+  int cell{0};
+  int tick{0};
+  friend bool operator==(const PadConstraint&, const PadConstraint&) = default;
+};
+
+/// The low level: UAV `agent`'s earliest arrival under `constraints` (and `full_from`: per cell,
+/// the tick from which it is blocked for ever, kForever for none; empty = none). Exact for the
+/// model above.
+FleetPath plan_fleet_agent(const FleetProblem& p, std::size_t agent,
+                           const std::vector<PadConstraint>& constraints,
+                           const std::vector<int>& full_from = {});
+
+/// CBS over the whole fleet. Throws std::invalid_argument for an empty fleet, maps of different
+/// sizes, pads of the wrong size, or tick_s ≤ 0.
+FleetResult solve_fleet(const FleetProblem& p);
+
+/// The first overloaded (cell, tick) of a set of paths and the UAVs holding the cell then;
+/// `found` is false when the paths respect every pad count. For tests and the planner.
+struct PadConflict {
+  bool found{false};
+  int cell{0};
+  int tick{0};
+  std::vector<int> agents;  ///< pads + 1 of the UAVs holding the cell at `tick`
+};
+PadConflict first_pad_conflict(const FleetProblem& p, const std::vector<FleetPath>& paths);
+
+/// Ticks of a duration in seconds: ceil(seconds / tick_s), tolerant to rounding (1e-9).
+int to_ticks(double seconds, double tick_s);
+
+}  // namespace uavplan::coarse
