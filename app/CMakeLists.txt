@@ -5,6 +5,7 @@ add_library(uavplan_app_cli
   errors.cpp
   cmd_validate.cpp
   cmd_plan.cpp
+  cmd_plan_fleet.cpp
   cmd_radio.cpp
   cmd_replan.cpp
   cmd_sweep.cpp

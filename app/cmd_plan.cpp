@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/cmd_plan_fleet.hpp"
 #include "app/commands.hpp"
 #include "app/plan_commands.hpp"
 #include "mission/mission_io.hpp"
@@ -44,6 +45,7 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       !std::filesystem::is_directory(o.output->parent_path())) {
     throw mission::InputError(o.output->string(), "", "the output folder does not exist");
   }
+  if (!m.fleet.empty()) return cmd_plan_fleet(m, po, o, out, err);
   const auto t_start = Clock::now();
   Clock::time_point t_stage = t_start;
   if (!o.quiet) {

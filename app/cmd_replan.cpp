@@ -19,6 +19,11 @@ int cmd_replan(const ReplanCliOptions& o, std::ostream& out, std::ostream& err) 
   const auto t_start = Clock::now();
   // 1. Inputs, each checked with a message naming the file and the field (exit 2).
   const mission::Mission m = mission::read_mission(o.mission);
+  if (!m.fleet.empty()) {
+    throw mission::InputError(o.mission.string(), "/fleet",
+                              "expected a one-UAV mission: replan does not take fleets (plan the "
+                              "fleet again with `uavplan plan`)");
+  }
   const plan::Plan old = plan::read_plan(o.plan);
   const std::string plan_file = o.plan.string();
   if (old.mission != m.name) {

@@ -454,6 +454,7 @@ FleetResult solve_fleet(const FleetProblem& p) {
     const FleetPath& f = ctx.free_paths[a];
     if (!f.feasible) {
       res.reason = "UAV " + std::to_string(a) + ": " + f.reason;
+      res.blocked_agent = static_cast<int>(a);
       res.paths = ctx.free_paths;
       return res;
     }
@@ -556,6 +557,7 @@ FleetResult solve_fleet(const FleetProblem& p) {
         res.reason = "UAV " + std::to_string(a) +
                      ": prioritized planning (CBS stopped at its node limit of " +
                      std::to_string(p.max_nodes) + ") found " + f.reason;
+        res.blocked_agent = static_cast<int>(a);
         res.paths = ctx.free_paths;
         res.stats.low_level_calls = ctx.low_level_calls;
         return res;

@@ -90,7 +90,8 @@ struct FleetStats {
 
 struct FleetResult {
   bool feasible{false};
-  std::string reason;  ///< names the UAV (agent index) and what blocks it
+  std::string reason;     ///< names the UAV (agent index) and what blocks it
+  int blocked_agent{-1};  ///< the UAV the reason is about (-1: the fleet as a whole)
   std::vector<FleetPath> paths;
   std::vector<int> lower_bound_ticks;  ///< per UAV: its arrival alone (pads ignored)
   int sum_ticks{0};

@@ -54,6 +54,14 @@ Mission Mission::for_uav(std::size_t index) const {
   if (fleet.empty()) return *this;
   Mission one = *this;
   one.fleet.clear();
+  // Every UAV's start is a power station (docs/fleet.md), for the others too.
+  for (const FleetUav& u : fleet) {
+    if (std::find(one.power_stations.begin(), one.power_stations.end(), u.start) ==
+        one.power_stations.end()) {
+      one.power_stations.push_back(u.start);
+      one.power_station_pads.push_back(1);
+    }
+  }
   one.start = fleet.at(index).start;
   one.destination = fleet.at(index).destination;
   return one;

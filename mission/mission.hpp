@@ -121,7 +121,8 @@ struct Mission {
   /// pad that is not listed as a station holds one UAV at a time).
   int pads_at(const geometry::MacroCell& c) const;
   /// The mission as one mission per UAV: for a fleet, a copy with that UAV's start and
-  /// destination (and no fleet); for a one-UAV mission, itself.
+  /// destination (and no fleet), every fleet start appended to power_stations (one pad) unless
+  /// listed; for a one-UAV mission, itself.
   Mission for_uav(std::size_t index) const;
 };
 

@@ -1,5 +1,5 @@
-add_library(uavplan_planner coarse_adapter.cpp macro_costs.cpp planner.cpp refine.cpp replan.cpp
-                            trajectory.cpp)
+add_library(uavplan_planner coarse_adapter.cpp fleet.cpp macro_costs.cpp planner.cpp refine.cpp
+                            replan.cpp trajectory.cpp)
 add_library(uavplan::planner ALIAS uavplan_planner)
 target_include_directories(uavplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavplan_planner PUBLIC uavplan::coarse uavplan::mission uavplan::plan
