@@ -5,6 +5,9 @@ uavplan_add_test(test_planner_stages SOURCES macro_costs_test.cpp stages_test.cp
                  LIBS uavplan::planner uavplan::fine uavplan::mission)
 uavplan_add_test(test_planner_random SOURCES planner_random_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission LABELS slow)
+# Fleets: pads and separation of the plans checked by the test's own implementation.
+uavplan_add_test(test_planner_fleet SOURCES fleet_test.cpp
+                 LIBS uavplan::planner uavplan::plan uavplan::mission)
 uavplan_add_test(test_replan SOURCES replan_test.cpp
                  LIBS uavplan::planner uavplan::plan uavplan::mission)
 
