@@ -4,6 +4,7 @@ add_library(uavplan_render
   convergence_plot.cpp
   sweep_plot.cpp
   battery_plot.cpp
+  fleet_figures.cpp
   coverage_map.cpp
   render_all.cpp
   mission3d.cpp

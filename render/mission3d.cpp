@@ -110,9 +110,19 @@ void check_options(const RenderOptions& o) {
   }
 }
 
-Rgb8 cell_color(const mission::Mission& m, const geometry::MacroCell& c, const Palette& p) {
-  if (c == m.start) return p.start;
-  if (c == m.destination) return p.destination;
+/// The cells drawn as starts and destinations: the mission's, or every UAV's of a fleet.
+struct Ends {
+  std::vector<geometry::MacroCell> starts, destinations;
+  static Ends of(const mission::Mission& m) { return {{m.start}, {m.destination}}; }
+};
+
+Rgb8 cell_color(const mission::Mission& m, const Ends& ends, const geometry::MacroCell& c,
+                const Palette& p) {
+  const auto in = [&c](const std::vector<geometry::MacroCell>& v) {
+    return std::find(v.begin(), v.end(), c) != v.end();
+  };
+  if (in(ends.starts)) return p.start;
+  if (in(ends.destinations)) return p.destination;
   if (m.is_no_fly_cell(c)) return p.no_fly;
   if (m.is_power_station(c)) return p.power_station;
   return p.regular;
@@ -185,7 +195,14 @@ void add_coverage_layer(const mission::Mission& m, double altitude_m, double exa
   }
 }
 
-Scene build_scene(const mission::Mission& m, const plan::Plan* plan, const RenderOptions& o) {
+/// A trajectory to draw and how: coloured by battery (one plan) or in one colour (a fleet's UAV).
+struct Shown {
+  const std::vector<plan::Waypoint>* trajectory{nullptr};
+  std::optional<Rgba> color;  ///< none: by battery, jumping to full at a recharge
+};
+
+Scene build_scene(const mission::Mission& m, const Ends& ends, std::span<const Shown> shown,
+                  const RenderOptions& o) {
   const Palette& p = o.palette;
   const double ex = o.vertical_exaggeration;
   const double span_m = std::max(m.grid.width_m(), m.grid.height_m());
@@ -199,7 +216,7 @@ Scene build_scene(const mission::Mission& m, const plan::Plan* plan, const Rende
       const auto cm = static_cast<float>(m.grid.cell_m);
       scene.add_quad(scene.ground, {o0.x(), o0.y(), 0}, {o0.x() + cm, o0.y(), 0},
                      {o0.x() + cm, o0.y() + cm, 0}, {o0.x(), o0.y() + cm, 0},
-                     Rgba::of(cell_color(m, {r, c}, p)));
+                     Rgba::of(cell_color(m, ends, {r, c}, p)));
     }
   }
   const Rgba line = Rgba::of(p.grid_line);
@@ -253,23 +270,28 @@ Scene build_scene(const mission::Mission& m, const plan::Plan* plan, const Rende
     add_coverage_layer(m, o.coverage_altitude_m.value_or(middle_altitude_m(m)), ex, p, scene);
   }
 
-  // Trajectory coloured by battery; at a recharge the colour jumps to full (a repeated vertex).
-  if (plan != nullptr && plan->trajectory.size() >= 2) {
+  // Trajectories coloured by battery (at a recharge the colour jumps to full: a repeated vertex)
+  // or each in its UAV's colour.
+  for (const Shown& sh : shown) {
+    if (sh.trajectory == nullptr || sh.trajectory->size() < 2) continue;
     detail::Strip t;
     t.width_px = static_cast<float>(o.trajectory_width_px);
     t.outline_px = 2.0f;
-    for (const auto& w : plan->trajectory) {
-      const Rgb8 c = battery_color(w.battery);
-      t.v.push_back({model_point(w.position_m, ex), Rgba::of(c)});
-      if (w.event == plan::WaypointEvent::recharge) {
+    for (const auto& w : *sh.trajectory) {
+      t.v.push_back(
+          {model_point(w.position_m, ex), sh.color.value_or(Rgba::of(battery_color(w.battery)))});
+      if (w.event == plan::WaypointEvent::recharge && !sh.color) {
         t.v.push_back({model_point(w.position_m, ex), Rgba::of(battery_color(1.0))});
       }
     }
     scene.strips.push_back(std::move(t));
-    // Its shadow straight below on the ground: where the UAV is, whatever the height.
+  }
+  // Their shadows straight below on the ground: where the UAV is, whatever the height.
+  for (const Shown& sh : shown) {
+    if (sh.trajectory == nullptr || sh.trajectory->size() < 2) continue;
     detail::Strip shadow;
     shadow.width_px = 2.0f;
-    for (const auto& w : plan->trajectory) {
+    for (const auto& w : *sh.trajectory) {
       shadow.v.push_back({model_point({w.position_m.x(), w.position_m.y(), 0.0}, ex),
                           {0.15f, 0.15f, 0.18f, 0.55f}});
     }
@@ -311,15 +333,8 @@ void marker(const Canvas& c, const Eigen::Vector3d& px, double r, int kind) {
   cairo_stroke(cr);
 }
 
-void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* plan,
-                  const RenderOptions& o, const Camera& cam) {
-  const Palette& p = o.palette;
-  const double s = overlay_unit(o.width_px, o.height_px);
-  const double fs = 14.0 * s;
-  cairo_t* cr = c.cr();
-
-  // Station labels next to their markers.
-  c.font(fs * 0.9, true);
+void draw_station_labels(const Canvas& c, const mission::Mission& m, double s, const Camera& cam) {
+  c.font(14.0 * s * 0.9, true);
   for (const auto& st : m.base_stations) {
     const Eigen::Vector3d head = st.position_m;
     if (const auto q = cam.project(head)) {
@@ -327,34 +342,23 @@ void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* 
       c.text(st.id, q->x() + 8 * s, q->y() - 8 * s, 0.0, 1.0);
     }
   }
-  // Events along the trajectory.
-  if (plan != nullptr) {
-    for (const auto& w : plan->trajectory) {
-      int kind = -1;
-      if (w.event == plan::WaypointEvent::recharge) kind = 0;
-      if (w.event == plan::WaypointEvent::takeoff) kind = 1;
-      if (w.event == plan::WaypointEvent::land) kind = 2;
-      if (kind < 0) continue;
-      if (const auto q = cam.project(w.position_m)) marker(c, *q, 8.0 * s, kind);
-    }
-  }
+}
 
-  // Title.
-  std::string title = o.title;
-  if (title.empty()) {
-    title = m.name + (o.view == View::top ? " — top view" : " — overview");
-    if (plan != nullptr && !plan->trajectory.empty()) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "  (%.1f min, %.1f km, %d recharge%s, min battery %.0f%%)",
-                    plan->summary.time_s / 60.0, plan->summary.distance_m / 1000.0,
-                    plan->summary.recharges, plan->summary.recharges == 1 ? "" : "s",
-                    100.0 * plan->summary.min_battery);
-      title += buf;
-    }
+void draw_events(const Canvas& c, const std::vector<plan::Waypoint>& trajectory, double s,
+                 const Camera& cam) {
+  for (const auto& w : trajectory) {
+    int kind = -1;
+    if (w.event == plan::WaypointEvent::recharge) kind = 0;
+    if (w.event == plan::WaypointEvent::takeoff) kind = 1;
+    if (w.event == plan::WaypointEvent::land) kind = 2;
+    if (kind < 0) continue;
+    if (const auto q = cam.project(w.position_m)) marker(c, *q, 8.0 * s, kind);
   }
-  detail::draw_title(c, title, 28.0 * s, fs * 1.35);
+}
 
-  // Legend.
+/// The legend rows of the mission itself: cells, obstacles, zones, stations, coverage.
+std::vector<detail::LegendEntry> mission_legend(const mission::Mission& m, const RenderOptions& o) {
+  const Palette& p = o.palette;
   const double cov_alt = o.coverage_altitude_m.value_or(middle_altitude_m(m));
   std::vector<detail::LegendEntry> e;
   const Color edge{0.3, 0.3, 0.3, 1};
@@ -381,35 +385,24 @@ void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* 
     e.push_back(
         {buf, Color::of(p.coverage, 0.3), detail::LegendKind::patch, Color::of(p.coverage)});
   }
-  const bool has_traj = plan != nullptr && plan->trajectory.size() >= 2;
-  if (has_traj) {
-    e.push_back(
-        {plan->coarse_only ? "coarse route (colour: battery)" : "trajectory (colour: battery)",
-         Color::of(battery_color(0.5)), detail::LegendKind::line});
-    e.push_back({"recharge stop", {0.18, 0.65, 0.25, 1}, detail::LegendKind::marker});
-  }
-  const double ly = 58.0 * s;
-  const double legend_h = detail::draw_legend(c, e, 14.0 * s, ly, 0.0, fs * 0.95);
-  if (has_traj) {
-    // Take-off / landing glyphs under the legend (they are not plain discs).
-    double y = ly + legend_h + 16.0 * s;
-    marker(c, {24.0 * s, y, 0}, 7.0 * s, 1);
-    c.font(fs * 0.95);
-    c.set_color({0.1, 0.1, 0.1, 1});
-    c.text("take-off", 38.0 * s, y, 0.0, 0.5);
-    marker(c, {120.0 * s, y, 0}, 7.0 * s, 2);
-    c.set_color({0.1, 0.1, 0.1, 1});
-    c.text("landing", 134.0 * s, y, 0.0, 0.5);
-  }
+  return e;
+}
 
-  // Battery colour bar.
-  if (has_traj) {
-    detail::draw_colorbar(c, o.width_px - 120.0 * s, 90.0 * s, 20.0 * s, 0.42 * o.height_px, 0.0,
-                          1.0, battery_color, "battery (fraction of full)", fs * 0.9,
-                          {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
-  }
-  // How to read heights.
-  c.font(fs * 0.85);
+/// Take-off / landing glyphs under the legend (they are not plain discs).
+void draw_takeoff_landing_key(const Canvas& c, double y, double s) {
+  const double fs = 14.0 * s;
+  marker(c, {24.0 * s, y, 0}, 7.0 * s, 1);
+  c.font(fs * 0.95);
+  c.set_color({0.1, 0.1, 0.1, 1});
+  c.text("take-off", 38.0 * s, y, 0.0, 0.5);
+  marker(c, {120.0 * s, y, 0}, 7.0 * s, 2);
+  c.set_color({0.1, 0.1, 0.1, 1});
+  c.text("landing", 134.0 * s, y, 0.0, 0.5);
+}
+
+/// How to read heights, at the bottom left.
+void draw_scale_note(const Canvas& c, const mission::Mission& m, const RenderOptions& o, double s) {
+  c.font(14.0 * s * 0.85);
   c.set_color({0.25, 0.25, 0.25, 1});
   char note[160];
   if (o.view == View::overview) {
@@ -421,7 +414,78 @@ void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* 
                   m.grid.width_m() / 1000.0, m.grid.height_m() / 1000.0, m.grid.cell_m);
   }
   c.text(note, 14.0 * s, o.height_px - 12.0 * s, 0.0, 1.0);
-  (void)cr;
+}
+
+void draw_overlay(const Canvas& c, const mission::Mission& m, const plan::Plan* plan,
+                  const RenderOptions& o, const Camera& cam) {
+  const double s = overlay_unit(o.width_px, o.height_px);
+  const double fs = 14.0 * s;
+
+  // Station labels next to their markers, then the events along the trajectory.
+  draw_station_labels(c, m, s, cam);
+  if (plan != nullptr) draw_events(c, plan->trajectory, s, cam);
+
+  // Title.
+  std::string title = o.title;
+  if (title.empty()) {
+    title = m.name + (o.view == View::top ? " — top view" : " — overview");
+    if (plan != nullptr && !plan->trajectory.empty()) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "  (%.1f min, %.1f km, %d recharge%s, min battery %.0f%%)",
+                    plan->summary.time_s / 60.0, plan->summary.distance_m / 1000.0,
+                    plan->summary.recharges, plan->summary.recharges == 1 ? "" : "s",
+                    100.0 * plan->summary.min_battery);
+      title += buf;
+    }
+  }
+  detail::draw_title(c, title, 28.0 * s, fs * 1.35);
+
+  // Legend.
+  std::vector<detail::LegendEntry> e = mission_legend(m, o);
+  const bool has_traj = plan != nullptr && plan->trajectory.size() >= 2;
+  if (has_traj) {
+    e.push_back(
+        {plan->coarse_only ? "coarse route (colour: battery)" : "trajectory (colour: battery)",
+         Color::of(battery_color(0.5)), detail::LegendKind::line});
+    e.push_back({"recharge stop", {0.18, 0.65, 0.25, 1}, detail::LegendKind::marker});
+  }
+  const double ly = 58.0 * s;
+  const double legend_h = detail::draw_legend(c, e, 14.0 * s, ly, 0.0, fs * 0.95);
+  if (has_traj) draw_takeoff_landing_key(c, ly + legend_h + 16.0 * s, s);
+
+  // Battery colour bar.
+  if (has_traj) {
+    detail::draw_colorbar(c, o.width_px - 120.0 * s, 90.0 * s, 20.0 * s, 0.42 * o.height_px, 0.0,
+                          1.0, battery_color, "battery (fraction of full)", fs * 0.9,
+                          {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
+  }
+  draw_scale_note(c, m, o, s);
+}
+
+void draw_fleet_overlay(const Canvas& c, const mission::Mission& m,
+                        std::span<const FleetTrack> tracks, const RenderOptions& o,
+                        const Camera& cam) {
+  const double s = overlay_unit(o.width_px, o.height_px);
+  const double fs = 14.0 * s;
+  draw_station_labels(c, m, s, cam);
+  for (const FleetTrack& t : tracks) draw_events(c, t.trajectory, s, cam);
+  std::string title = o.title;
+  if (title.empty()) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  (fleet of %zu UAV%s)", tracks.size(),
+                  tracks.size() == 1 ? "" : "s");
+    title = m.name + (o.view == View::top ? " — top view" : " — overview") + buf;
+  }
+  detail::draw_title(c, title, 28.0 * s, fs * 1.35);
+  std::vector<detail::LegendEntry> e = mission_legend(m, o);
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    e.push_back({tracks[i].id, detail::tab10(static_cast<int>(i)), detail::LegendKind::line});
+  }
+  e.push_back({"recharge stop", {0.18, 0.65, 0.25, 1}, detail::LegendKind::marker});
+  const double ly = 58.0 * s;
+  const double legend_h = detail::draw_legend(c, e, 14.0 * s, ly, 0.0, fs * 0.95);
+  draw_takeoff_landing_key(c, ly + legend_h + 16.0 * s, s);
+  draw_scale_note(c, m, o, s);
 }
 
 }  // namespace
@@ -499,15 +563,12 @@ plan::Plan with_route_as_trajectory(const mission::Mission& m, const plan::Plan&
 
 }  // namespace
 
-void render_mission_3d(const mission::Mission& m, const plan::Plan* plan, const RenderOptions& o,
-                       const std::filesystem::path& png) {
-  const Camera cam = mission_camera(m, o);  // checks the options
-  plan::Plan route_shown;
-  if (plan != nullptr && plan->trajectory.empty() && plan->route.size() >= 2) {
-    route_shown = with_route_as_trajectory(m, *plan);
-    plan = &route_shown;
-  }
-  const Scene scene = build_scene(m, plan, o);
+namespace {
+
+/// The scene drawn by GL at supersample × the size, box-filtered down into cairo's ARGB32
+/// (opaque, so premultiplication is the identity; a native-endian 32-bit word A R G B).
+std::vector<unsigned char> draw_frame(const Scene& scene, const Camera& cam,
+                                      const RenderOptions& o) {
   const int ss = o.supersample;
   const int gw = o.width_px * ss, gh = o.height_px * ss;
   std::vector<std::uint8_t> rgba;
@@ -517,8 +578,6 @@ void render_mission_3d(const mission::Mission& m, const plan::Plan* plan, const 
     detail::draw_scene(scene, cam.projection, cam.view, gw, gh, static_cast<float>(ss));
     rgba = gl.read_rgba_top_down();
   }
-  // Box-filter down to the output size, into cairo's ARGB32 (opaque, so premultiplication is the
-  // identity; a native-endian 32-bit word A R G B).
   std::vector<unsigned char> argb(static_cast<std::size_t>(o.width_px) * o.height_px * 4);
   const int n = ss * ss;
   for (int y = 0; y < o.height_px; ++y) {
@@ -538,8 +597,44 @@ void render_mission_3d(const mission::Mission& m, const plan::Plan* plan, const 
       std::memcpy(argb.data() + (static_cast<std::size_t>(y) * o.width_px + x) * 4, &word, 4);
     }
   }
+  return argb;
+}
+
+}  // namespace
+
+void render_mission_3d(const mission::Mission& m, const plan::Plan* plan, const RenderOptions& o,
+                       const std::filesystem::path& png) {
+  const Camera cam = mission_camera(m, o);  // checks the options
+  plan::Plan route_shown;
+  if (plan != nullptr && plan->trajectory.empty() && plan->route.size() >= 2) {
+    route_shown = with_route_as_trajectory(m, *plan);
+    plan = &route_shown;
+  }
+  const std::vector<Shown> shown{{plan != nullptr ? &plan->trajectory : nullptr, std::nullopt}};
+  const Scene scene = build_scene(m, Ends::of(m), shown, o);
+  std::vector<unsigned char> argb = draw_frame(scene, cam, o);
   Canvas canvas(argb.data(), o.width_px, o.height_px);
   if (o.overlay) draw_overlay(canvas, m, plan, o, cam);
+  canvas.write_png(png);
+}
+
+void render_fleet_3d(const mission::Mission& m, std::span<const FleetTrack> tracks,
+                     const RenderOptions& o, const std::filesystem::path& png) {
+  const Camera cam = mission_camera(m, o);  // checks the options
+  Ends ends;
+  std::vector<Shown> shown;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    ends.starts.push_back(tracks[i].start);
+    ends.destinations.push_back(tracks[i].destination);
+    const Color c = detail::tab10(static_cast<int>(i));
+    shown.push_back(
+        {&tracks[i].trajectory, detail::Rgba{static_cast<float>(c.r), static_cast<float>(c.g),
+                                             static_cast<float>(c.b), 1.0f}});
+  }
+  const Scene scene = build_scene(m, ends, shown, o);
+  std::vector<unsigned char> argb = draw_frame(scene, cam, o);
+  Canvas canvas(argb.data(), o.width_px, o.height_px);
+  if (o.overlay) draw_fleet_overlay(canvas, m, tracks, o, cam);
   canvas.write_png(png);
 }
 

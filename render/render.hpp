@@ -21,6 +21,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mission/mission.hpp"
@@ -206,6 +207,61 @@ void render_coverage_map(const mission::Mission& mission, double altitude_m,
 /// Where render_coverage_map draws the world point (x, y) with these options.
 Eigen::Vector2d coverage_map_px(const mission::Mission& mission, const FigureOptions& options,
                                 const Eigen::Vector2d& p_W);
+
+/// One bar of the pad timeline: a UAV holding a pad over [from_s, to_s] (to_s = +inf: it landed
+/// there for good; drawn to the right edge, ending in an arrow), with the parts spent waiting
+/// hatched.
+struct PadBar {
+  int row{0};  ///< index into PadTimeline::rows (row 0 is drawn on top)
+  int uav{0};  ///< index into PadTimeline::uavs: its colour (tab10 cycle) and label
+  double from_s{0.0};
+  double to_s{0.0};
+  std::vector<std::pair<double, double>> waits;  ///< hatched sub-intervals (s)
+};
+
+/// The input of render_pad_timeline: one row per pad (e.g. "[2, 2] pad 1"), or any other lane
+/// the caller wants to show (UAVs hovering while they wait), and the bars.
+struct PadTimeline {
+  std::vector<std::string> rows;
+  std::vector<std::string> uavs;
+  std::vector<PadBar> bars;
+};
+
+/// The pad timeline of a fleet plan: a Gantt chart of pads × time (min), one bar per hold in
+/// its UAV's colour, waits hatched, a legend of the UAVs. Throws std::invalid_argument without
+/// rows, for a bar outside the rows or UAVs, or for times that are not finite (to_s may be
+/// +inf) or that end before they start.
+void render_pad_timeline(const PadTimeline& timeline, const FigureOptions& options,
+                         const std::filesystem::path& png);
+
+/// One UAV's battery against time: the polyline (t_s, battery) through arrivals and departures
+/// (a recharge is a vertical jump, a hover wait a slope, a wait on the ground a flat line), and
+/// the recharge stops (t_s, arrival battery).
+struct BatterySeries {
+  std::string label;
+  std::vector<std::pair<double, double>> points;
+  std::vector<std::pair<double, double>> recharges;
+};
+
+/// The battery of every UAV of a fleet in one figure: one line each (tab10 cycle, in order),
+/// recharge stops marked, the min_battery line. Throws std::invalid_argument without series or
+/// with times that are not finite.
+void render_fleet_battery(std::span<const BatterySeries> series, double min_battery,
+                          const FigureOptions& options, const std::filesystem::path& png);
+
+/// One UAV of a fleet for the 3D image: its id, start and destination cells (drawn like the
+/// single plan's start and destination) and its trajectory.
+struct FleetTrack {
+  std::string id;
+  geometry::MacroCell start;
+  geometry::MacroCell destination;
+  std::vector<plan::Waypoint> trajectory;
+};
+
+/// The 3D image of a fleet: the mission as render_mission_3d draws it, with every UAV's
+/// trajectory in its own colour (tab10 cycle, in order), events marked and a legend of the UAVs.
+void render_fleet_3d(const mission::Mission& mission, std::span<const FleetTrack> tracks,
+                     const RenderOptions& options, const std::filesystem::path& png);
 
 /// What render_all writes.
 struct RenderAllOptions {
