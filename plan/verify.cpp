@@ -65,6 +65,14 @@ const char* to_string(ViolationKind k) {
       return "time_order";
     case ViolationKind::summary:
       return "summary";
+    case ViolationKind::pad_overbooked:
+      return "pad_overbooked";
+    case ViolationKind::pad_schedule:
+      return "pad_schedule";
+    case ViolationKind::separation:
+      return "separation";
+    case ViolationKind::fleet:
+      return "fleet";
   }
   return "?";
 }
@@ -105,6 +113,7 @@ std::string format_report(const VerifyReport& report) {
   std::string out;
   for (const Violation& v : report.violations) {
     std::string line = to_string(v.kind);
+    if (!v.uav.empty()) line += " uav " + v.uav;
     if (v.route_index >= 0) line += " route step " + std::to_string(v.route_index);
     if (v.waypoint_index >= 0) line += " waypoint " + std::to_string(v.waypoint_index);
     if (v.segment_index >= 0) {

@@ -58,6 +58,11 @@ enum class ViolationKind {
   time_mismatch,       ///< waypoint t_s differs from length/speed + recharge_s
   time_order,          ///< t_s decreases
   summary,             ///< a summary field disagrees with the recomputed one
+  // Fleets (SPEC "Several UAVs sharing power stations").
+  pad_overbooked,  ///< a station holds more UAVs than it has pads at some instant
+  pad_schedule,    ///< the plan's `pads` list disagrees with the holds its trajectories make
+  separation,      ///< two airborne UAVs closer than uav.separation_m
+  fleet,           ///< the plan's fleet does not match the mission's (ids, count, summary)
 };
 const char* to_string(ViolationKind k);
 
@@ -72,8 +77,9 @@ struct Violation {
   std::optional<Eigen::Vector3d> position_m;
   std::optional<geometry::MacroCell> cell;
   std::optional<double> t_s;  ///< recomputed time at the place
-  int samples{0};  ///< sampled checks: how many samples of the segment fail (the first is shown);
-                   ///< 0 for the exact segment clearance
+  std::string uav;  ///< fleet plans: the UAV's id ("u1"; "u1, u2" for a pair); empty otherwise
+  int samples{0};   ///< sampled checks: how many samples of the segment fail (the first is shown);
+                    ///< 0 for the exact segment clearance
 };
 
 /// Sampling step and tolerances (docs/plan.md explains each choice).

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "plan/detail/fleet_verifier.hpp"
+
 namespace uavplan::plan::detail {
 namespace {
 
@@ -230,6 +232,125 @@ TEST(FleetHover, LinearAndRotaryWing) {
   // Eq. 12 at V = 0 is P0 + Pi = 79.86 + 88.63 = 168.49 W (the defaults); 89.2 Wh = 321 120 J:
   // 30 s of hover take 5054.7 J = 0.0157408 of a battery.
   EXPECT_NEAR(hover_energy(uav, 30.0), 168.49 * 30.0 / 321120.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace uavplan::plan::detail
+
+// check_fleet on hand-built fleets over the test pads above ([0, 0] and [0, 2], 1 pad each).
+namespace uavplan::plan::detail {
+namespace {
+
+std::string kinds(const std::vector<Violation>& v) {
+  std::string s;
+  for (const auto& x : v) s += std::string(to_string(x.kind)) + " ";
+  return s;
+}
+
+FleetInput input() {
+  FleetInput in;
+  in.pad_cell = test_pad;
+  in.pad_count = [](const geometry::MacroCell&) { return 1; };
+  in.separation_m = 30.0;
+  return in;
+}
+
+// u1 flies (0, 0, 50) → (100, 0, 50) over [0, 10]; u2 (50, −50, z) → (50, 50, z) over [0, 10].
+// No stops: no pads. At z = 60 they pass 10 m apart at t = 5; at z = 80 exactly 30 m.
+FleetInput crossing(double z2) {
+  FleetInput in = input();
+  in.uavs = {{"u1", {{{0, 0, 50}, 0, 0, false}, {{100, 0, 50}, 10, 10, false}}},
+             {"u2", {{{50, -50, z2}, 0, 0, false}, {{50, 50, z2}, 10, 10, false}}}};
+  return in;
+}
+
+TEST(FleetVerifier, CrossingTenMetresApartIsASeparationViolation) {
+  const auto v = check_fleet(crossing(60.0));
+  ASSERT_EQ(v.size(), 1u) << kinds(v);
+  EXPECT_EQ(v[0].kind, ViolationKind::separation);
+  EXPECT_EQ(v[0].uav, "u1, u2");
+  ASSERT_TRUE(v[0].t_s);
+  EXPECT_NEAR(*v[0].t_s, 5.0, 1e-12);
+  EXPECT_NE(v[0].message.find("are 10 m apart, separation 30 m"), std::string::npos)
+      << v[0].message;
+  EXPECT_TRUE(check_fleet(crossing(80.0)).empty());  // exactly the separation is allowed
+}
+
+TEST(FleetVerifier, UavsOnTheGroundAreNotAirborne) {
+  // u1 waits on the ground at (50, 150, 0) (no pad there) from 0 to 100 s; u2 flies straight
+  // over it at 10 m: 10 m apart, but u1 is not airborne.
+  FleetInput in = input();
+  in.uavs = {{"u1", {{{50, 150, 0}, 0, 100, false}}},
+             {"u2", {{{0, 150, 10}, 0, 0, false}, {{100, 150, 10}, 10, 10, false}}}};
+  EXPECT_TRUE(check_fleet(in).empty()) << kinds(check_fleet(in));
+  in.uavs[0].waypoints[0].p_m.z() = 5.0;  // hovering at 5 m: airborne, 5 m from u2 at t = 5
+  const auto v = check_fleet(in);
+  ASSERT_EQ(v.size(), 1u) << kinds(v);
+  EXPECT_EQ(v[0].kind, ViolationKind::separation);
+}
+
+// u1 recharges at [0, 2]'s pad at 10 m over [31, 36]; u2 comes to the same pad from the north at
+// 80 m and recharges there for 5 s from arrive_s on (70 m above u1: no separation issue).
+FleetInput sharing(double u2_arrive_s) {
+  FleetInput in = input();
+  in.uavs = {{"u1",
+              {{{150, 50, 80}, 21, 21, false},
+               {{250, 50, 10}, 31, 36, true},
+               {{350, 50, 10}, 46, 46, false}}},
+             {"u2",
+              {{{250, 250, 80}, u2_arrive_s - 10, u2_arrive_s - 10, false},
+               {{250, 50, 80}, u2_arrive_s, u2_arrive_s + 5, true},
+               {{250, 150, 80}, u2_arrive_s + 15, u2_arrive_s + 15, false}}}};
+  in.pads = {{{0, 2}, 0, 0, 31, 36}, {{0, 2}, 0, 1, u2_arrive_s, u2_arrive_s + 5}};
+  return in;
+}
+
+TEST(FleetVerifier, BackToBackRechargesShareOnePad) {
+  const auto v = check_fleet(sharing(36.0));
+  EXPECT_TRUE(v.empty()) << kinds(v);
+}
+
+TEST(FleetVerifier, APadDoubleBookedByOneSecond) {
+  const auto v = check_fleet(sharing(35.0));
+  // The sweep over the derived holds, and the plan's own pad 0 assigned twice.
+  ASSERT_EQ(v.size(), 2u) << kinds(v);
+  EXPECT_EQ(v[0].kind, ViolationKind::pad_overbooked);
+  EXPECT_EQ(v[0].uav, "u1, u2");
+  EXPECT_EQ(v[0].cell, (geometry::MacroCell{0, 2}));
+  ASSERT_TRUE(v[0].t_s);
+  EXPECT_EQ(*v[0].t_s, 35.0);
+  EXPECT_NE(v[0].message.find("holds 2 UAVs (u1, u2) on 1 pad from 35 s to 36 s"),
+            std::string::npos)
+      << v[0].message;
+  EXPECT_EQ(v[1].kind, ViolationKind::pad_schedule);
+  // With two pads at the station and u2 on pad 1, nothing is wrong.
+  FleetInput two = sharing(35.0);
+  two.pad_count = [](const geometry::MacroCell&) { return 2; };
+  two.pads[1].pad = 1;
+  EXPECT_TRUE(check_fleet(two).empty()) << kinds(check_fleet(two));
+}
+
+TEST(FleetVerifier, ThePadsListMustMatchTheTrajectories) {
+  FleetInput in = sharing(36.0);
+  in.pads[1].from_s = 37.0;  // no hold starts there, and u2's hold has no entry
+  auto v = check_fleet(in);
+  ASSERT_EQ(v.size(), 2u) << kinds(v);
+  EXPECT_EQ(v[0].kind, ViolationKind::pad_schedule);
+  EXPECT_EQ(v[0].uav, "u2");
+  EXPECT_NE(v[0].message.find("no such entry"), std::string::npos) << v[0].message;
+  EXPECT_NE(v[1].message.find("is no hold of the UAV's trajectory"), std::string::npos)
+      << v[1].message;
+  in = sharing(36.0);
+  in.pads[1].pad = 1;  // the station has one pad, numbered 0
+  v = check_fleet(in);
+  ASSERT_EQ(v.size(), 1u) << kinds(v);
+  EXPECT_NE(v[0].message.find("the station has 1 pad (numbered from 0)"), std::string::npos)
+      << v[0].message;
+  in = sharing(36.0);
+  in.pads.pop_back();
+  v = check_fleet(in);
+  ASSERT_EQ(v.size(), 1u) << kinds(v);
+  EXPECT_EQ(v[0].kind, ViolationKind::pad_schedule);
 }
 
 }  // namespace
