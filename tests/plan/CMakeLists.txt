@@ -1,4 +1,4 @@
-uavplan_add_test(test_plan_io SOURCES plan_io_test.cpp LIBS uavplan::plan)
+uavplan_add_test(test_plan_io SOURCES plan_io_test.cpp fleet_plan_io_test.cpp LIBS uavplan::plan)
 # The fleet checks' building blocks on hand-computed cases (plan/detail/fleet_checks).
 uavplan_add_test(test_plan_fleet_checks SOURCES fleet_checks_test.cpp LIBS uavplan::plan)
 # The verifier's tests may link channel/ and geometry/: they are the oracles its own model
