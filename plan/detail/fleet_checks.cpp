@@ -61,21 +61,21 @@ std::optional<Motion> airborne_part(const Motion& m, double ground_m) {
   const double f = (ground_m - za) / (zb - za);
   const Vec3 c = m.a + f * (m.b - m.a);
   const double tc = m.t0_s + f * (m.t1_s - m.t0_s);
-  if (b_up) return Motion{c, m.b, tc, m.t1_s};  // taking off
-  return Motion{m.a, c, m.t0_s, tc};            // landing
+  if (b_up) return Motion{c, m.b, tc, m.t1_s, m.on_pad};  // taking off
+  return Motion{m.a, c, m.t0_s, tc, m.on_pad};            // landing
 }
 
 std::vector<Motion> timeline(std::span<const TimedWaypoint> w) {
   std::vector<Motion> out;
   for (std::size_t i = 0; i < w.size(); ++i) {
     if (w[i].leave_s > w[i].arrive_s) {
-      out.push_back({w[i].p_m, w[i].p_m, w[i].arrive_s, w[i].leave_s});
+      out.push_back({w[i].p_m, w[i].p_m, w[i].arrive_s, w[i].leave_s, w[i].hold != Hold::none});
     }
     if (i + 1 < w.size()) {
       // A next arrival before this departure is a time error reported on its own; the motion
       // then takes no time.
       out.push_back(
-          {w[i].p_m, w[i + 1].p_m, w[i].leave_s, std::max(w[i].leave_s, w[i + 1].arrive_s)});
+          {w[i].p_m, w[i + 1].p_m, w[i].leave_s, std::max(w[i].leave_s, w[i + 1].arrive_s), false});
     }
   }
   return out;
@@ -83,28 +83,14 @@ std::vector<Motion> timeline(std::span<const TimedWaypoint> w) {
 
 std::vector<PadHold> pad_holds(
     int uav, std::span<const TimedWaypoint> w,
-    const std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)>& pad_cell) {
+    const std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)>& cell_of,
+    double end_s) {
   std::vector<PadHold> out;
-  std::size_t i = 0;
-  while (i < w.size()) {
-    const auto cell = pad_cell(w[i].p_m);
-    if (!cell) {
-      ++i;
-      continue;
-    }
-    // The run of waypoints over this station's pad: i .. j−1.
-    std::size_t j = i;
-    bool stop = false;
-    while (j < w.size()) {
-      const auto c = pad_cell(w[j].p_m);
-      if (!c || *c != *cell) break;
-      stop = stop || w[j].stop;
-      ++j;
-    }
-    if (stop) {
-      out.push_back({uav, *cell, w[i].arrive_s, j == w.size() ? kForever : w[j - 1].leave_s});
-    }
-    i = j;
+  for (const TimedWaypoint& x : w) {
+    if (x.hold == Hold::none) continue;
+    const auto cell = cell_of(x.p_m);
+    if (!cell) continue;
+    out.push_back({uav, *cell, x.arrive_s, x.hold == Hold::until_end ? end_s : x.leave_s});
   }
   return out;
 }
@@ -174,9 +160,8 @@ double hover_energy(const mission::UavParams& uav, double wait_s) {
   return wait_s / uav.endurance_s;
 }
 
-double wait_energy(const mission::UavParams& uav, const Eigen::Vector3d& p, double wait_s,
-                   double ground_m) {
-  return p.z() <= ground_m ? 0.0 : hover_energy(uav, wait_s);
+double wait_energy(const mission::UavParams& uav, bool on_pad, double wait_s) {
+  return on_pad ? 0.0 : detail::hover_energy(uav, wait_s);
 }
 
 }  // namespace uavplan::plan::detail

@@ -26,6 +26,7 @@ namespace uavplan::plan::detail {
 struct Motion {
   Eigen::Vector3d a{0, 0, 0}, b{0, 0, 0};
   double t0_s{0.0}, t1_s{0.0};
+  bool on_pad{false};                    ///< a stay that holds a pad: on the station, not airborne
   Eigen::Vector3d at(double t_s) const;  ///< position at t_s (clamped to [t0_s, t1_s])
 };
 
@@ -46,36 +47,40 @@ std::optional<Approach2> closest_approach(const Motion& p, const Motion& q);
 /// leaves the ground. z is linear in t, so the airborne part is one interval.
 std::optional<Motion> airborne_part(const Motion& m, double ground_m);
 
+/// Whether a waypoint holds a pad (docs/fleet.md "Pads"): a take-off or a recharge from arrival
+/// to departure, a landing from arrival to the end of the mission (the UAV stays there).
+enum class Hold { none, until_leave, until_end };
+
 /// A waypoint as the fleet checks see it: where, when the UAV arrives and when it leaves (after
-/// a recharge or a wait there), and whether it marks a stop (take-off, recharge, wait, land).
+/// a recharge and any wait there), and the pad it holds.
 struct TimedWaypoint {
   Eigen::Vector3d p_m{0, 0, 0};
   double arrive_s{0.0};
   double leave_s{0.0};
-  bool stop{false};
+  Hold hold{Hold::none};
 };
 
-/// The motions of one UAV in time order: a dwell at every waypoint it stays at
-/// (leave_s > arrive_s) and the straight flight from each waypoint's departure to the next one's
-/// arrival.
+/// The motions of one UAV in time order: a stay at every waypoint it stays at
+/// (leave_s > arrive_s; on_pad when the waypoint holds a pad) and the straight flight from each
+/// waypoint's departure to the next one's arrival.
 std::vector<Motion> timeline(std::span<const TimedWaypoint> w);
 
-/// One UAV on one station's pads, from its arrival over the pad to its departure.
+/// One UAV on one station's pads, from its arrival on the pad to its departure.
 struct PadHold {
   int uav{0};
   geometry::MacroCell cell;
   double from_s{0.0};
-  double to_s{0.0};  ///< +inf: it landed there for good
+  double to_s{0.0};  ///< may be +inf (held for good)
 };
 
-/// The holds of one UAV derived from its waypoints: every maximal run of consecutive waypoints
-/// over the pad of one station (pad_cell: the station cell whose pad holds the point, nullopt
-/// elsewhere) that contains a stop is one hold, from the run's first arrival to its last
-/// departure; a run that ends the trajectory (the landing) holds the pad for good (to_s = +inf).
-/// Flying over a pad without stopping is not a hold.
+/// The holds of one UAV derived from its waypoints: one per waypoint that holds a pad, in the
+/// macro cell holding the waypoint (cell_of; a waypoint outside the area holds nothing: it is
+/// reported by the single-plan checks), [arrive_s, leave_s] or [arrive_s, end_s] for a landing.
+/// Flying over a pad holds nothing.
 std::vector<PadHold> pad_holds(
     int uav, std::span<const TimedWaypoint> w,
-    const std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)>& pad_cell);
+    const std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)>& cell_of,
+    double end_s);
 
 /// A period in which a station holds more UAVs than it has pads.
 struct Overbooking {
@@ -98,10 +103,10 @@ std::vector<Overbooking> overbookings(std::span<const PadHold> holds,
 /// P(0)·wait_s / battery (rotary-wing: Zeng et al. eq. 12 at V = 0).
 double hover_energy(const mission::UavParams& uav, double wait_s);
 
-/// The energy of a wait at p: 0 on the ground (z ≤ ground_m: a UAV waiting on a pad uses no
-/// power), hover_energy in the air.
-double wait_energy(const mission::UavParams& uav, const Eigen::Vector3d& p, double wait_s,
-                   double ground_m);
+/// The energy of a wait: 0 on a pad (at a take-off or recharge waypoint: the UAV stands on the
+/// station, and after a recharge the pad keeps the battery full), hover_energy elsewhere (a
+/// `wait` waypoint hovers in the air). docs/fleet.md "Waits".
+double wait_energy(const mission::UavParams& uav, bool on_pad, double wait_s);
 
 inline constexpr double kForever = std::numeric_limits<double>::infinity();
 

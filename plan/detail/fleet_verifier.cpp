@@ -119,6 +119,7 @@ void check_separation(const FleetInput& in, std::vector<Violation>& out) {
   std::vector<std::vector<Motion>> air(in.uavs.size());
   for (std::size_t u = 0; u < in.uavs.size(); ++u) {
     for (const Motion& m : timeline(in.uavs[u].waypoints)) {
+      if (m.on_pad) continue;  // on the station: not airborne (docs/fleet.md "Pads")
       if (const auto a = airborne_part(m, in.ground_m)) air[u].push_back(*a);
     }
   }
@@ -168,7 +169,7 @@ void check_separation(const FleetInput& in, std::vector<Violation>& out) {
 std::vector<Violation> check_fleet(const FleetInput& in) {
   std::vector<PadHold> holds;
   for (std::size_t u = 0; u < in.uavs.size(); ++u) {
-    const auto h = pad_holds(static_cast<int>(u), in.uavs[u].waypoints, in.pad_cell);
+    const auto h = pad_holds(static_cast<int>(u), in.uavs[u].waypoints, in.cell_of, in.end_s);
     holds.insert(holds.end(), h.begin(), h.end());
   }
   std::vector<Violation> out;

@@ -2,12 +2,14 @@
 // sharing power stations"): pads and separation. Each UAV's own plan is checked by the single-plan
 // Verifier; this part sees every UAV's timed waypoints (with the times the energy model gives)
 // and the plan's `pads` list, and knows nothing of how the planner made them.
-//  * pads: the holds are derived from the trajectories (fleet_checks' pad_holds: a stop over a
-//    station's pad, from arrival over it to departure; a landing holds it for good), swept in
-//    time against the station's pad count (pad_overbooked), and matched one to one against the
-//    plan's `pads` entries, whose own pad numbers must not be double-booked (pad_schedule);
-//  * separation: every pair of UAVs, every pair of their airborne motions that share time, by the
-//    exact closest approach (no sampling); one violation per pair at its closest approach.
+//  * pads: the holds are derived from the trajectories (fleet_checks' pad_holds, docs/fleet.md:
+//    take-off and recharge waypoints from arrival to departure, landings to the makespan),
+//    swept in time against the cell's pad count (pad_overbooked), and matched one to one
+//    against the plan's `pads` entries, whose own pad numbers must not be double-booked
+//    (pad_schedule);
+//  * separation: every pair of UAVs, every pair of their airborne motions that share time (not
+//    the stays that hold a pad: a UAV on a station is not airborne), by the exact closest
+//    approach (no sampling); one violation per pair at its closest approach.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,10 +42,11 @@ struct FleetInput {
   };
   std::vector<Uav> uavs;
   std::vector<PadEntry> pads;
-  /// The station cell whose pad holds the point (nullopt: not over a station's pad).
-  std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)> pad_cell;
-  /// The pad count of a station cell.
+  /// The macro cell holding a point (nullopt outside the area).
+  std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)> cell_of;
+  /// The pad count of a cell (mission::Mission::pads_at).
   std::function<int(const geometry::MacroCell&)> pad_count;
+  double end_s{0.0};  ///< the makespan: landed UAVs hold their pads until then
   double separation_m{30.0};
   double ground_m{1e-6};    ///< at or below: on the ground (not airborne)
   double time_tol_s{1e-6};  ///< absolute slack on hold times and overlaps

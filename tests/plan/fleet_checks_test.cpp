@@ -130,51 +130,51 @@ TEST(FleetAirborne, TakeOffAndLandingAreClippedAtTheGround) {
   EXPECT_EQ(l->b, level.b);
 }
 
-// Cells of 100 m, pads [40, 60) m from each cell's corner on both axes; stations [0, 0] and
-// [0, 2].
-std::optional<geometry::MacroCell> test_pad(const Vec3& p) {
-  const auto on = [](double v) {
-    const double f = std::fmod(v, 100.0);
-    return f >= 40.0 && f < 60.0;
-  };
-  if (!on(p.x()) || !on(p.y()) || p.y() >= 100.0) return std::nullopt;
-  const int col = static_cast<int>(p.x() / 100.0);
-  if (col != 0 && col != 2) return std::nullopt;
-  return geometry::MacroCell{0, col};
+// Cells of 100 m: the macro cell of a point (rows along y, columns along x).
+std::optional<geometry::MacroCell> cell_of(const Vec3& p) {
+  if (p.x() < 0 || p.y() < 0 || p.x() >= 400 || p.y() >= 400) return std::nullopt;
+  return geometry::MacroCell{static_cast<int>(p.y() / 100.0), static_cast<int>(p.x() / 100.0)};
 }
 
-TEST(FleetPadHolds, StopsHoldPadsAndFlyOversDoNot) {
-  // Take-off at [0, 0] (0 s), climb (1 s), fly over [0, 2]'s pad without stopping (21 s), come
-  // back to it, recharge there 31 s → 36 s, fly away, return and land at [0, 0] at 60 s.
-  const std::vector<TimedWaypoint> w{{{50, 50, 0}, 0, 0, true},      {{50, 50, 10}, 1, 1, false},
-                                     {{250, 50, 10}, 21, 21, false}, {{300, 50, 10}, 26, 26, false},
-                                     {{250, 50, 10}, 31, 36, true},  {{150, 50, 10}, 46, 46, false},
-                                     {{50, 50, 10}, 56, 56, false},  {{50, 50, 0}, 60, 60, true}};
-  const auto h = pad_holds(7, w, test_pad);
+constexpr Hold kNone = Hold::none, kPad = Hold::until_leave, kEnd = Hold::until_end;
+
+TEST(FleetPadHolds, TakeOffRechargeAndLandingHoldPadsAndFlyOversDoNot) {
+  // Take off at [0, 0] after waiting 4 s on the pad (0 → 4 s), climb, fly over [0, 2]'s pad
+  // without stopping (24 s), come back to it and recharge there 34 → 39 s, fly back and land at
+  // [0, 0] at 63 s; the fleet's makespan is 80 s.
+  const std::vector<TimedWaypoint> w{{{50, 50, 0}, 0, 4, kPad},      {{50, 50, 10}, 5, 5, kNone},
+                                     {{250, 50, 10}, 24, 24, kNone}, {{300, 50, 10}, 29, 29, kNone},
+                                     {{250, 50, 10}, 34, 39, kPad},  {{150, 50, 10}, 49, 49, kNone},
+                                     {{50, 50, 10}, 59, 59, kNone},  {{50, 50, 0}, 63, 63, kEnd}};
+  const auto h = pad_holds(7, w, cell_of, 80.0);
   ASSERT_EQ(h.size(), 3u);
   EXPECT_EQ(h[0].uav, 7);
   EXPECT_EQ(h[0].cell, (geometry::MacroCell{0, 0}));
   EXPECT_EQ(h[0].from_s, 0.0);
-  EXPECT_EQ(h[0].to_s, 1.0);  // until it leaves the pad column at altitude
+  EXPECT_EQ(h[0].to_s, 4.0);
   EXPECT_EQ(h[1].cell, (geometry::MacroCell{0, 2}));
-  EXPECT_EQ(h[1].from_s, 31.0);
-  EXPECT_EQ(h[1].to_s, 36.0);
-  EXPECT_EQ(h[2].from_s, 56.0);
-  EXPECT_EQ(h[2].to_s, kForever);  // landed for good
+  EXPECT_EQ(h[1].from_s, 34.0);
+  EXPECT_EQ(h[1].to_s, 39.0);
+  EXPECT_EQ(h[2].from_s, 63.0);
+  EXPECT_EQ(h[2].to_s, 80.0);  // a landed UAV stays on its pad
 }
 
-TEST(FleetTimeline, DwellsAndFlights) {
+TEST(FleetTimeline, StaysAndFlights) {
   const std::vector<TimedWaypoint> w{
-      {{0, 0, 0}, 0, 0, true}, {{0, 0, 10}, 1, 31, true}, {{100, 0, 10}, 41, 41, false}};
+      {{0, 0, 0}, 0, 0, kPad}, {{0, 0, 10}, 1, 31, kNone}, {{100, 0, 10}, 41, 41, kNone}};
   const auto t = timeline(w);
-  ASSERT_EQ(t.size(), 3u);  // flight 0→1, wait at 1, flight 1→2
+  ASSERT_EQ(t.size(), 3u);  // flight 0→1, hover at 1, flight 1→2
   EXPECT_EQ(t[0].t0_s, 0.0);
   EXPECT_EQ(t[0].t1_s, 1.0);
+  EXPECT_FALSE(t[0].on_pad);
   EXPECT_EQ(t[1].a, t[1].b);
   EXPECT_EQ(t[1].t0_s, 1.0);
   EXPECT_EQ(t[1].t1_s, 31.0);
+  EXPECT_FALSE(t[1].on_pad);  // a hover is airborne
   EXPECT_EQ(t[2].t0_s, 31.0);
   EXPECT_EQ(t[2].t1_s, 41.0);
+  const std::vector<TimedWaypoint> r{{{0, 0, 10}, 0, 5, kPad}, {{100, 0, 10}, 15, 15, kNone}};
+  EXPECT_TRUE(timeline(r)[0].on_pad);  // a recharge over the pad holds it
 }
 
 int one_pad(const geometry::MacroCell&) { return 1; }
@@ -225,13 +225,13 @@ TEST(FleetOverbooking, ALandedUavHoldsItsPadForGood) {
 
 TEST(FleetHover, LinearAndRotaryWing) {
   mission::UavParams uav;  // linear, endurance 600 s
-  EXPECT_DOUBLE_EQ(hover_energy(uav, 30.0), 0.05);
-  EXPECT_DOUBLE_EQ(wait_energy(uav, {0, 0, 40}, 30.0, 1e-6), 0.05);
-  EXPECT_EQ(wait_energy(uav, {0, 0, 0}, 30.0, 1e-6), 0.0);  // on the ground: free
+  EXPECT_DOUBLE_EQ(detail::hover_energy(uav, 30.0), 0.05);
+  EXPECT_DOUBLE_EQ(wait_energy(uav, false, 30.0), 0.05);
+  EXPECT_EQ(wait_energy(uav, true, 30.0), 0.0);  // on a pad: free
   uav.energy_model = mission::EnergyModel::rotary_wing;
   // Eq. 12 at V = 0 is P0 + Pi = 79.86 + 88.63 = 168.49 W (the defaults); 89.2 Wh = 321 120 J:
   // 30 s of hover take 5054.7 J = 0.0157408 of a battery.
-  EXPECT_NEAR(hover_energy(uav, 30.0), 168.49 * 30.0 / 321120.0, 1e-12);
+  EXPECT_NEAR(detail::hover_energy(uav, 30.0), 168.49 * 30.0 / 321120.0, 1e-12);
 }
 
 }  // namespace
@@ -249,7 +249,8 @@ std::string kinds(const std::vector<Violation>& v) {
 
 FleetInput input() {
   FleetInput in;
-  in.pad_cell = test_pad;
+  in.cell_of = cell_of;
+  in.end_s = 1000.0;
   in.pad_count = [](const geometry::MacroCell&) { return 1; };
   in.separation_m = 30.0;
   return in;
@@ -259,8 +260,8 @@ FleetInput input() {
 // No stops: no pads. At z = 60 they pass 10 m apart at t = 5; at z = 80 exactly 30 m.
 FleetInput crossing(double z2) {
   FleetInput in = input();
-  in.uavs = {{"u1", {{{0, 0, 50}, 0, 0, false}, {{100, 0, 50}, 10, 10, false}}},
-             {"u2", {{{50, -50, z2}, 0, 0, false}, {{50, 50, z2}, 10, 10, false}}}};
+  in.uavs = {{"u1", {{{0, 0, 50}, 0, 0, kNone}, {{100, 0, 50}, 10, 10, kNone}}},
+             {"u2", {{{50, -50, z2}, 0, 0, kNone}, {{50, 50, z2}, 10, 10, kNone}}}};
   return in;
 }
 
@@ -280,8 +281,8 @@ TEST(FleetVerifier, UavsOnTheGroundAreNotAirborne) {
   // u1 waits on the ground at (50, 150, 0) (no pad there) from 0 to 100 s; u2 flies straight
   // over it at 10 m: 10 m apart, but u1 is not airborne.
   FleetInput in = input();
-  in.uavs = {{"u1", {{{50, 150, 0}, 0, 100, false}}},
-             {"u2", {{{0, 150, 10}, 0, 0, false}, {{100, 150, 10}, 10, 10, false}}}};
+  in.uavs = {{"u1", {{{50, 150, 0}, 0, 100, kNone}}},
+             {"u2", {{{0, 150, 10}, 0, 0, kNone}, {{100, 150, 10}, 10, 10, kNone}}}};
   EXPECT_TRUE(check_fleet(in).empty()) << kinds(check_fleet(in));
   in.uavs[0].waypoints[0].p_m.z() = 5.0;  // hovering at 5 m: airborne, 5 m from u2 at t = 5
   const auto v = check_fleet(in);
@@ -294,13 +295,13 @@ TEST(FleetVerifier, UavsOnTheGroundAreNotAirborne) {
 FleetInput sharing(double u2_arrive_s) {
   FleetInput in = input();
   in.uavs = {{"u1",
-              {{{150, 50, 80}, 21, 21, false},
-               {{250, 50, 10}, 31, 36, true},
-               {{350, 50, 10}, 46, 46, false}}},
+              {{{150, 50, 80}, 21, 21, kNone},
+               {{250, 50, 10}, 31, 36, kPad},
+               {{350, 50, 10}, 46, 46, kNone}}},
              {"u2",
-              {{{250, 250, 80}, u2_arrive_s - 10, u2_arrive_s - 10, false},
-               {{250, 50, 80}, u2_arrive_s, u2_arrive_s + 5, true},
-               {{250, 150, 80}, u2_arrive_s + 15, u2_arrive_s + 15, false}}}};
+              {{{250, 250, 80}, u2_arrive_s - 10, u2_arrive_s - 10, kNone},
+               {{250, 50, 80}, u2_arrive_s, u2_arrive_s + 5, kPad},
+               {{250, 150, 80}, u2_arrive_s + 15, u2_arrive_s + 15, kNone}}}};
   in.pads = {{{0, 2}, 0, 0, 31, 36}, {{0, 2}, 0, 1, u2_arrive_s, u2_arrive_s + 5}};
   return in;
 }
