@@ -6,6 +6,7 @@
 #include <string>
 
 #include "plan/detail/verifier.hpp"
+#include "plan/detail/verify_fleet.hpp"
 
 namespace uavplan::plan {
 
@@ -105,6 +106,8 @@ VerifyReport verify_plan(const mission::Mission& mission, const Plan& plan,
       !positive(mission.uav.speed_mps) || !positive(mission.uav.endurance_s)) {
     throw std::invalid_argument("verify_plan: the mission's grid or UAV parameters are not valid");
   }
+  if (plan.is_fleet() || !mission.fleet.empty())
+    return detail::verify_fleet(mission, plan, options);
   detail::Verifier v(mission, plan, options);
   return v.run();
 }
@@ -126,10 +129,12 @@ std::string format_report(const VerifyReport& report) {
     line += ": " + v.message + "\n";
     out += line;
   }
-  const std::string what = report.coarse_only
-                               ? std::string("coarse-only plan")
-                               : std::to_string(report.waypoints) + " waypoints, " +
-                                     std::to_string(report.samples) + " points sampled";
+  const std::string fleet =
+      report.uavs > 0 ? "fleet of " + std::to_string(report.uavs) + " UAVs, " : std::string();
+  const std::string what =
+      fleet + (report.coarse_only ? std::string("coarse-only plan")
+                                  : std::to_string(report.waypoints) + " waypoints, " +
+                                        std::to_string(report.samples) + " points sampled");
   if (report.ok()) {
     out += "verify: OK (" + what + ")\n";
   } else {

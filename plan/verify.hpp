@@ -17,6 +17,11 @@
 //    energy model with recharges only over power-station pads; t_s non-decreasing;
 //    battery ≥ min_battery; summary consistent.
 // A plan that says feasible: false is not verified: the report holds one `infeasible` entry.
+// Fleet plans (SPEC "Several UAVs sharing power stations", docs/fleet.md): every UAV as above
+// from its depart_s, with its waits (hover energy in the air, free on a pad); the fleet summary;
+// no more UAVs on a station than it has pads at any instant (holds derived from the trajectories
+// and matched against the plan's `pads`); airborne UAVs ≥ separation_m apart at every instant
+// (exact closest approach of each pair of straight constant-velocity segments, not sampled).
 #pragma once
 
 #include <Eigen/Core>
@@ -108,7 +113,8 @@ struct VerifyOptions {
 struct VerifyReport {
   std::vector<Violation> violations;
   bool coarse_only{false};
-  std::size_t waypoints{0};
+  std::size_t uavs{0};       ///< fleet plans: the number of UAVs (0 for a one-UAV plan)
+  std::size_t waypoints{0};  ///< fleet plans: of every UAV
   std::size_t segments{0};
   std::size_t samples{0};  ///< points tested for bounds / zones / coverage (and waypoints'
                            ///< clearance); segment clearance is exact, not sampled

@@ -81,11 +81,11 @@ std::vector<Motion> timeline(std::span<const TimedWaypoint> w) {
   return out;
 }
 
-std::vector<PadHold> pad_holds(
+std::vector<HoldInterval> pad_holds(
     int uav, std::span<const TimedWaypoint> w,
     const std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)>& cell_of,
     double end_s) {
-  std::vector<PadHold> out;
+  std::vector<HoldInterval> out;
   for (const TimedWaypoint& x : w) {
     if (x.hold == Hold::none) continue;
     const auto cell = cell_of(x.p_m);
@@ -95,23 +95,24 @@ std::vector<PadHold> pad_holds(
   return out;
 }
 
-std::vector<Overbooking> overbookings(std::span<const PadHold> holds,
+std::vector<Overbooking> overbookings(std::span<const HoldInterval> holds,
                                       const std::function<int(const geometry::MacroCell&)>& pads,
                                       double tol_s) {
   // 1. Events per station: arrivals (+1) and departures (−1, moved tol_s earlier so that an
   //    overlap of ≤ tol_s does not count). Holds of ≤ tol_s cannot overbook by more than that.
   struct Event {
-    double t_s;
+    double t_s;  ///< when it counts (departures tol_s early)
     int delta;
     int uav;
+    double real_t_s;  ///< when it happens, for the report
   };
   std::map<std::pair<int, int>, std::vector<Event>> by_cell;
-  for (const PadHold& h : holds) {
+  for (const HoldInterval& h : holds) {
     const double leave = h.to_s - tol_s;
     if (!(leave > h.from_s)) continue;
     auto& ev = by_cell[{h.cell.row, h.cell.col}];
-    ev.push_back({h.from_s, +1, h.uav});
-    ev.push_back({leave, -1, h.uav});
+    ev.push_back({h.from_s, +1, h.uav, h.from_s});
+    ev.push_back({leave, -1, h.uav, h.to_s});
   }
   std::vector<Overbooking> out;
   for (auto& [key, ev] : by_cell) {
@@ -136,7 +137,7 @@ std::vector<Overbooking> overbookings(std::span<const PadHold> holds,
         open->holders = std::max(open->holders, n);
         for (int u : on) open->uavs.push_back(u);
       } else if (open) {
-        open->to_s = e.t_s;
+        open->to_s = e.real_t_s;
         std::sort(open->uavs.begin(), open->uavs.end());
         open->uavs.erase(std::unique(open->uavs.begin(), open->uavs.end()), open->uavs.end());
         out.push_back(std::move(*open));

@@ -66,7 +66,7 @@ struct TimedWaypoint {
 std::vector<Motion> timeline(std::span<const TimedWaypoint> w);
 
 /// One UAV on one station's pads, from its arrival on the pad to its departure.
-struct PadHold {
+struct HoldInterval {
   int uav{0};
   geometry::MacroCell cell;
   double from_s{0.0};
@@ -77,7 +77,7 @@ struct PadHold {
 /// macro cell holding the waypoint (cell_of; a waypoint outside the area holds nothing: it is
 /// reported by the single-plan checks), [arrive_s, leave_s] or [arrive_s, end_s] for a landing.
 /// Flying over a pad holds nothing.
-std::vector<PadHold> pad_holds(
+std::vector<HoldInterval> pad_holds(
     int uav, std::span<const TimedWaypoint> w,
     const std::function<std::optional<geometry::MacroCell>(const Eigen::Vector3d&)>& cell_of,
     double end_s);
@@ -94,7 +94,7 @@ struct Overbooking {
 /// Sweeps the holds of every station in time: a hold counts on [from_s, to_s), so a UAV may
 /// arrive the instant another leaves; overlaps no longer than tol_s are not counted (times
 /// carry the plan's rounding). pads(cell) is the station's pad count. Sorted by cell, then time.
-std::vector<Overbooking> overbookings(std::span<const PadHold> holds,
+std::vector<Overbooking> overbookings(std::span<const HoldInterval> holds,
                                       const std::function<int(const geometry::MacroCell&)>& pads,
                                       double tol_s);
 

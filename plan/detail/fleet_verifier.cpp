@@ -28,7 +28,7 @@ bool same_time(double a, double b, double tol) {
 }
 
 // 1. Derived holds swept against the pad counts.
-void check_overbooking(const FleetInput& in, const std::vector<PadHold>& holds,
+void check_overbooking(const FleetInput& in, const std::vector<HoldInterval>& holds,
                        std::vector<Violation>& out) {
   for (const Overbooking& o : overbookings(holds, in.pad_count, in.time_tol_s)) {
     Violation v = viol(ViolationKind::pad_overbooked,
@@ -45,7 +45,7 @@ void check_overbooking(const FleetInput& in, const std::vector<PadHold>& holds,
 
 // 2. The plan's pads list: every entry a derived hold and every hold an entry (one to one), pad
 //    numbers in range, no pad number double-booked by the plan's own assignment.
-void check_pad_list(const FleetInput& in, const std::vector<PadHold>& holds,
+void check_pad_list(const FleetInput& in, const std::vector<HoldInterval>& holds,
                     std::vector<Violation>& out) {
   const auto at = [&](std::string msg, const geometry::MacroCell& c, double t, int uav) {
     Violation v = viol(ViolationKind::pad_schedule, std::move(msg));
@@ -72,7 +72,7 @@ void check_pad_list(const FleetInput& in, const std::vector<PadHold>& holds,
          e.cell, e.from_s, e.uav);
     }
   }
-  for (const PadHold& h : holds) {
+  for (const HoldInterval& h : holds) {
     bool found = false;
     for (std::size_t k = 0; k < in.pads.size() && !found; ++k) {
       const PadEntry& e = in.pads[k];
@@ -167,7 +167,7 @@ void check_separation(const FleetInput& in, std::vector<Violation>& out) {
 }  // namespace
 
 std::vector<Violation> check_fleet(const FleetInput& in) {
-  std::vector<PadHold> holds;
+  std::vector<HoldInterval> holds;
   for (std::size_t u = 0; u < in.uavs.size(); ++u) {
     const auto h = pad_holds(static_cast<int>(u), in.uavs[u].waypoints, in.cell_of, in.end_s);
     holds.insert(holds.end(), h.begin(), h.end());

@@ -40,8 +40,9 @@ Violation viol(ViolationKind kind, std::string message) {
   return v;
 }
 
-Verifier::Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions& o)
-    : m_(m), p_(p), o_(o), g_(m.grid), box_bins_(g_), zone_bins_(g_) {
+Verifier::Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions& o,
+                   double start_time_s)
+    : m_(m), p_(p), o_(o), start_time_s_(start_time_s), g_(m.grid), box_bins_(g_), zone_bins_(g_) {
   no_fly_.assign(g_.macro_count(), 0);
   for (const MacroCell& c : m.no_fly_cells) {
     if (geometry::contains(g_, c)) no_fly_[geometry::macro_index(g_, c)] = 1;

@@ -16,6 +16,7 @@
 #include "geometry/grid.hpp"
 #include "mission/mission.hpp"
 #include "plan/detail/bins.hpp"
+#include "plan/detail/fleet_checks.hpp"
 #include "plan/detail/octomap_obstacles.hpp"
 #include "plan/plan.hpp"
 #include "plan/verify.hpp"
@@ -37,9 +38,15 @@ struct PointFailure {
 
 class Verifier {
  public:
-  Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions& o);
+  /// start_time_s: the time of the take-off (a fleet UAV's depart_s; 0 for one UAV).
+  Verifier(const mission::Mission& m, const Plan& p, const VerifyOptions& o,
+           double start_time_s = 0.0);
 
   VerifyReport run();
+
+  /// After run(): the waypoints with the recomputed arrival and departure times and the pads
+  /// they hold, for the fleet checks (empty for a coarse-only or infeasible plan).
+  std::vector<TimedWaypoint> timed_waypoints() const;
 
  private:
   using MacroCell = geometry::MacroCell;
@@ -85,6 +92,9 @@ class Verifier {
     int recharges{0};
   };
   Recomputed recompute_battery_and_time();
+  /// Fleets (verify_fleet.cpp): a waypoint's wait_s (and a `wait` event): the departure moves by
+  /// wait_s, a hover costs its energy, wait_s only where docs/fleet.md allows it.
+  void apply_wait(std::size_t i, Recomputed& rc);
   void check_takeoff_and_landing(const Recomputed& rc);
   void check_arrivals(const Recomputed& rc);
   void check_space(const Recomputed& rc);
@@ -96,6 +106,8 @@ class Verifier {
   const mission::Mission& m_;
   const Plan& p_;
   const VerifyOptions& o_;
+  double start_time_s_{0.0};
+  Recomputed rc_;  ///< of the last check_trajectory()
   const geometry::GridSpec& g_;
   std::vector<std::uint8_t> no_fly_;
   double max_alt_m_{0.0};

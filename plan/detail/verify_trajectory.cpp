@@ -115,7 +115,8 @@ void Verifier::check_trajectory() {
     return;
   }
   rep_.segments = n - 1;
-  const Recomputed rc = recompute_battery_and_time();
+  rc_ = recompute_battery_and_time();
+  const Recomputed& rc = rc_;
   check_takeoff_and_landing(rc);
   check_arrivals(rc);
   check_space(rc);
@@ -131,8 +132,8 @@ Verifier::Recomputed Verifier::recompute_battery_and_time() {
   rc.t_s.assign(n, 0.0);
   rc.leave_battery.assign(n, 0.0);
   rc.leave_t_s.assign(n, 0.0);
-  rc.battery[0] = 1.0;  // e(S) = E_max
-  rc.t_s[0] = 0.0;
+  rc.battery[0] = 1.0;        // e(S) = E_max
+  rc.t_s[0] = start_time_s_;  // 0, or a fleet UAV's depart_s
   for (std::size_t i = 0; i < n; ++i) {
     rc.leave_t_s[i] = rc.t_s[i];
     rc.leave_battery[i] = rc.battery[i];
@@ -164,6 +165,7 @@ Verifier::Recomputed Verifier::recompute_battery_and_time() {
       rc.leave_battery[i] = 1.0;
       rc.leave_t_s[i] += uav.recharge_s;
     }
+    if (w[i].wait_s != 0.0 || w[i].event == WaypointEvent::wait) apply_wait(i, rc);
     if (i + 1 < n) {
       const Vec3& a = w[i].position_m;
       const Vec3& b = w[i + 1].position_m;

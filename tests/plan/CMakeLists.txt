@@ -1,6 +1,7 @@
 uavplan_add_test(test_plan_io SOURCES plan_io_test.cpp fleet_plan_io_test.cpp LIBS uavplan::plan)
 # The fleet checks' building blocks on hand-computed cases (plan/detail/fleet_checks).
-uavplan_add_test(test_plan_fleet_checks SOURCES fleet_checks_test.cpp LIBS uavplan::plan)
+uavplan_add_test(test_plan_fleet_checks SOURCES fleet_checks_test.cpp fleet_verify_test.cpp
+                 LIBS uavplan::plan)
 # The verifier's tests may link channel/ and geometry/: they are the oracles its own model
 # implementations are cross-checked against (the library itself links neither's functions).
 uavplan_add_test(test_plan_verify SOURCES verify_test.cpp models_test.cpp radio_3gpp_test.cpp

@@ -180,17 +180,18 @@ TEST(FleetTimeline, StaysAndFlights) {
 int one_pad(const geometry::MacroCell&) { return 1; }
 
 TEST(FleetOverbooking, BackToBackHoldsShareOnePad) {
-  const std::vector<PadHold> h{{0, {3, 4}, 0, 100}, {1, {3, 4}, 100, 200}};
+  const std::vector<HoldInterval> h{{0, {3, 4}, 0, 100}, {1, {3, 4}, 100, 200}};
   EXPECT_TRUE(overbookings(h, one_pad, 1e-6).empty());
 }
 
 TEST(FleetOverbooking, DoubleBookedByOneSecond) {
-  const std::vector<PadHold> h{{0, {3, 4}, 0, 100}, {1, {3, 4}, 99, 200}, {2, {5, 5}, 50, 150}};
+  const std::vector<HoldInterval> h{
+      {0, {3, 4}, 0, 100}, {1, {3, 4}, 99, 200}, {2, {5, 5}, 50, 150}};
   const auto o = overbookings(h, one_pad, 1e-6);
   ASSERT_EQ(o.size(), 1u);
   EXPECT_EQ(o[0].cell, (geometry::MacroCell{3, 4}));
   EXPECT_EQ(o[0].from_s, 99.0);
-  EXPECT_NEAR(o[0].to_s, 100.0, 1e-6);
+  EXPECT_EQ(o[0].to_s, 100.0);
   EXPECT_EQ(o[0].holders, 2);
   EXPECT_EQ(o[0].pads, 1);
   EXPECT_EQ(o[0].uavs, (std::vector<int>{0, 1}));
@@ -200,24 +201,26 @@ TEST(FleetOverbooking, DoubleBookedByOneSecond) {
 
 TEST(FleetOverbooking, TwoPadsTakeTwoButNotThree) {
   const auto two = [](const geometry::MacroCell&) { return 2; };
-  const std::vector<PadHold> ok{{0, {1, 1}, 0, 100}, {1, {1, 1}, 10, 90}, {2, {1, 1}, 90, 120}};
+  const std::vector<HoldInterval> ok{
+      {0, {1, 1}, 0, 100}, {1, {1, 1}, 10, 90}, {2, {1, 1}, 90, 120}};
   EXPECT_TRUE(overbookings(ok, two, 1e-6).empty());
-  const std::vector<PadHold> bad{{0, {1, 1}, 0, 100}, {1, {1, 1}, 10, 90}, {2, {1, 1}, 50, 120}};
+  const std::vector<HoldInterval> bad{
+      {0, {1, 1}, 0, 100}, {1, {1, 1}, 10, 90}, {2, {1, 1}, 50, 120}};
   const auto o = overbookings(bad, two, 1e-6);
   ASSERT_EQ(o.size(), 1u);
   EXPECT_EQ(o[0].holders, 3);
   EXPECT_EQ(o[0].from_s, 50.0);
-  EXPECT_NEAR(o[0].to_s, 90.0, 1e-6);
+  EXPECT_EQ(o[0].to_s, 90.0);
   EXPECT_EQ(o[0].uavs, (std::vector<int>{0, 1, 2}));
 }
 
 TEST(FleetOverbooking, ALandedUavHoldsItsPadForGood) {
-  const std::vector<PadHold> h{{0, {2, 2}, 500, kForever}, {1, {2, 2}, 600, 700}};
+  const std::vector<HoldInterval> h{{0, {2, 2}, 500, kForever}, {1, {2, 2}, 600, 700}};
   const auto o = overbookings(h, one_pad, 1e-6);
   ASSERT_EQ(o.size(), 1u);
   EXPECT_EQ(o[0].from_s, 600.0);
-  EXPECT_NEAR(o[0].to_s, 700.0, 1e-6);
-  const std::vector<PadHold> both{{0, {2, 2}, 500, kForever}, {1, {2, 2}, 600, kForever}};
+  EXPECT_EQ(o[0].to_s, 700.0);
+  const std::vector<HoldInterval> both{{0, {2, 2}, 500, kForever}, {1, {2, 2}, 600, kForever}};
   const auto f = overbookings(both, one_pad, 1e-6);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].to_s, kForever);
