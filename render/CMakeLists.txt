@@ -5,6 +5,7 @@ add_library(uavplan_render
   sweep_plot.cpp
   battery_plot.cpp
   fleet_figures.cpp
+  fleet_all.cpp
   coverage_map.cpp
   render_all.cpp
   mission3d.cpp

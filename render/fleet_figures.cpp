@@ -38,6 +38,15 @@ void hatch(const Canvas& c, double x, double y, double w, double h, double step_
   cairo_restore(cr);
 }
 
+/// The time axis: seconds for a mission shorter than 5 minutes, minutes otherwise.
+struct TimeAxis {
+  double unit_s;
+  const char* label;
+  static TimeAxis for_span(double span_s) {
+    return span_s < 300.0 ? TimeAxis{1.0, "time (s)"} : TimeAxis{60.0, "time (min)"};
+  }
+};
+
 constexpr const char* kForeverNote[] = {"arrow: landed, holds", "the pad for good"};
 
 void check_series_time(double v, const char* what) {
@@ -83,13 +92,14 @@ void render_pad_timeline(const PadTimeline& tl, const FigureOptions& o,
   Axes a = detail::standard_axes(o);
   a.right = o.width_px - 20.0 * s - legend_w - 10.0 * s;
   a.left = std::max(a.left, label_w + 24.0 * s);
-  const double span_min = std::max(t_end / 60.0, 1.0 / 60.0);
+  const TimeAxis ta = TimeAxis::for_span(t_end);
+  const double span = std::max(t_end / ta.unit_s, 1.0 / ta.unit_s);
   a.xmin = 0.0;
-  a.xmax = span_min * 1.04;  // room for the arrows of holds that last for good
+  a.xmax = span * 1.04;  // room for the arrows of holds that last for good
   const auto n = static_cast<double>(tl.rows.size());
   a.ymin = 0.0;
   a.ymax = n;
-  a.decorate(c, "time (min)", "", detail::nice_ticks(0, span_min, 8), {});
+  a.decorate(c, ta.label, "", detail::nice_ticks(0, span, 8), {});
   cairo_t* cr = c.cr();
   // 2. Row labels and separators (row 0 on top).
   const double row_h = (a.bottom - a.top) / n;
@@ -111,15 +121,16 @@ void render_pad_timeline(const PadTimeline& tl, const FigureOptions& o,
   const double bar_h = std::min(0.62 * row_h, 40.0 * s);
   for (const PadBar& b : tl.bars) {
     const double y = a.top + (b.row + 0.5) * row_h - 0.5 * bar_h;
-    const double x0 = a.px(b.from_s / 60.0);
+    const double x0 = a.px(b.from_s / ta.unit_s);
     const bool forever = !std::isfinite(b.to_s);
-    const double x1 = forever ? a.right : std::max(a.px(b.to_s / 60.0), x0 + 1.0);
+    const double x1 = forever ? a.right : std::max(a.px(b.to_s / ta.unit_s), x0 + 1.0);
     const Color col = detail::tab10(b.uav);
     c.rect(x0, y, x1 - x0, bar_h);
     c.fill(col.with_alpha(0.85));
     for (const auto& w : b.waits) {
-      const double w0 = std::max(x0, a.px(w.first / 60.0));
-      const double w1 = std::min(x1, std::isfinite(w.second) ? a.px(w.second / 60.0) : a.right);
+      const double w0 = std::max(x0, a.px(w.first / ta.unit_s));
+      const double w1 =
+          std::min(x1, std::isfinite(w.second) ? a.px(w.second / ta.unit_s) : a.right);
       if (w1 > w0) hatch(c, w0, y, w1 - w0, bar_h, 7.0 * s);
     }
     c.rect(x0, y, x1 - x0, bar_h);
@@ -155,8 +166,12 @@ void render_pad_timeline(const PadTimeline& tl, const FigureOptions& o,
   }
   c.font(fs * 0.85);
   c.set_color(p.text);
-  c.text(kForeverNote[0], lx, ly + lh + 14.0 * s, 0.0, 0.5);
-  c.text(kForeverNote[1], lx, ly + lh + 14.0 * s + 1.3 * fs, 0.0, 0.5);
+  const bool any_forever = std::any_of(tl.bars.begin(), tl.bars.end(),
+                                       [](const PadBar& b) { return !std::isfinite(b.to_s); });
+  if (any_forever) {
+    c.text(kForeverNote[0], lx, ly + lh + 14.0 * s, 0.0, 0.5);
+    c.text(kForeverNote[1], lx, ly + lh + 14.0 * s + 1.3 * fs, 0.0, 0.5);
+  }
   std::string title = o.title.empty() ? std::string("pad timeline") : o.title;
   detail::draw_title(c, title, 28.0 * s, 18.0 * s);
   c.write_png(png);
@@ -170,9 +185,11 @@ void render_fleet_battery(std::span<const BatterySeries> series, double min_batt
   for (const auto& b : series) {
     for (const auto& q : b.points) {
       check_series_time(q.first, "render_fleet_battery");
-      xmax = std::max(xmax, q.first / 60.0);
+      xmax = std::max(xmax, q.first);
     }
   }
+  const TimeAxis ta = TimeAxis::for_span(xmax);
+  xmax /= ta.unit_s;
   if (xmax <= 0) xmax = 1;
   const Palette& p = o.palette;
   const double s = fig_scale(o);
@@ -190,7 +207,7 @@ void render_fleet_battery(std::span<const BatterySeries> series, double min_batt
   a.xmax = xmax * 1.02;
   a.ymin = -0.02;
   a.ymax = 1.05;
-  a.decorate(c, "time (min)", "battery (fraction of full)", detail::nice_ticks(0, xmax, 8),
+  a.decorate(c, ta.label, "battery (fraction of full)", detail::nice_ticks(0, xmax, 8),
              {0, 0.2, 0.4, 0.6, 0.8, 1.0});
   cairo_t* cr = c.cr();
   cairo_save(cr);
@@ -203,12 +220,13 @@ void render_fleet_battery(std::span<const BatterySeries> series, double min_batt
   for (std::size_t i = 0; i < series.size(); ++i) {
     const Color col = detail::tab10(static_cast<int>(i));
     std::vector<detail::Point> pts;
-    for (const auto& q : series[i].points) pts.push_back({a.px(q.first / 60.0), a.py(q.second)});
+    for (const auto& q : series[i].points)
+      pts.push_back({a.px(q.first / ta.unit_s), a.py(q.second)});
     c.polyline(pts);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     c.stroke(col, 2.0);
     for (const auto& q : series[i].recharges) {
-      c.circle(a.px(q.first / 60.0), a.py(q.second), 4.5 * s);
+      c.circle(a.px(q.first / ta.unit_s), a.py(q.second), 4.5 * s);
       c.fill_and_stroke(col, p.ink, 1.0);
     }
   }

@@ -319,6 +319,22 @@ void marker(const Canvas& c, const Eigen::Vector3d& px, double r, int kind) {
     cairo_stroke(cr);
     return;
   }
+  if (kind == 3) {  // wait (fleets): white disc with a dark pause sign
+    cairo_new_path(cr);
+    cairo_arc(cr, px.x(), px.y(), r, 0, 2 * M_PI);
+    c.set_color({1, 1, 1, 1});
+    cairo_fill_preserve(cr);
+    c.set_color({0.05, 0.05, 0.05, 1});
+    cairo_set_line_width(cr, std::max(1.0, r / 5));
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, std::max(1.5, r / 3.5));
+    for (double dx : {-0.3 * r, 0.3 * r}) {
+      cairo_move_to(cr, px.x() + dx, px.y() - 0.5 * r);
+      cairo_line_to(cr, px.x() + dx, px.y() + 0.5 * r);
+    }
+    cairo_stroke(cr);
+    return;
+  }
   // take-off (1): white triangle up; landing (2): white triangle down.
   const double s = kind == 1 ? -1.0 : 1.0;
   cairo_new_path(cr);
@@ -351,6 +367,7 @@ void draw_events(const Canvas& c, const std::vector<plan::Waypoint>& trajectory,
     if (w.event == plan::WaypointEvent::recharge) kind = 0;
     if (w.event == plan::WaypointEvent::takeoff) kind = 1;
     if (w.event == plan::WaypointEvent::land) kind = 2;
+    if (w.event == plan::WaypointEvent::wait) kind = 3;
     if (kind < 0) continue;
     if (const auto q = cam.project(w.position_m)) marker(c, *q, 8.0 * s, kind);
   }
@@ -484,7 +501,12 @@ void draw_fleet_overlay(const Canvas& c, const mission::Mission& m,
   e.push_back({"recharge stop", {0.18, 0.65, 0.25, 1}, detail::LegendKind::marker});
   const double ly = 58.0 * s;
   const double legend_h = detail::draw_legend(c, e, 14.0 * s, ly, 0.0, fs * 0.95);
-  draw_takeoff_landing_key(c, ly + legend_h + 16.0 * s, s);
+  const double y = ly + legend_h + 16.0 * s;
+  draw_takeoff_landing_key(c, y, s);
+  marker(c, {24.0 * s, y + 20.0 * s, 0}, 7.0 * s, 3);
+  c.font(fs * 0.95);
+  c.set_color({0.1, 0.1, 0.1, 1});
+  c.text("wait (hover)", 38.0 * s, y + 20.0 * s, 0.0, 0.5);
   draw_scale_note(c, m, o, s);
 }
 

@@ -274,10 +274,33 @@ struct RenderAllOptions {
 
 /// The standard set for a plan into dir (created if needed): 3d_overview.png, 3d_top.png,
 /// policy.png, battery.png, coverage.png (only with base stations), convergence.png (only with
-/// deltas). Returns the files written, in that order.
+/// deltas). Returns the files written, in that order. A fleet plan gets render_fleet_all's set.
 std::vector<std::filesystem::path> render_all(const mission::Mission& mission,
                                               const plan::Plan& plan,
                                               const std::filesystem::path& dir,
                                               const RenderAllOptions& options = {});
+
+/// The pad timeline of a fleet plan: a row per pad in its `pads` (by cell, pad; labelled with
+/// the plan's 0-based pad number), a bar per hold with the waits on the pad hatched (wait_s of
+/// the take-off or recharge that starts the hold), then a row per UAV that hovers at `wait`
+/// waypoints. Throws std::invalid_argument for a hold of a UAV that is not in the fleet.
+PadTimeline pad_timeline_of(const mission::Mission& mission, const plan::Plan& plan);
+
+/// The battery of every UAV of a fleet plan against time: arrivals, departures after recharges
+/// (full) and waits (a hover's energy, mission::hover_energy; free on a pad).
+std::vector<BatterySeries> battery_series_of(const mission::Mission& mission,
+                                             const plan::Plan& plan);
+
+/// The UAVs of a fleet plan for render_fleet_3d (a coarse-only plan's routes centre to centre at
+/// the middle altitude, as for one UAV).
+std::vector<FleetTrack> fleet_tracks_of(const mission::Mission& mission, const plan::Plan& plan);
+
+/// The standard set for a fleet plan into dir: 3d_overview.png, 3d_top.png (every UAV in its
+/// colour), pads.png (the pad timeline) and battery.png (every UAV) when the plan has
+/// trajectories, coverage.png with base stations. Returns the files written, in that order.
+std::vector<std::filesystem::path> render_fleet_all(const mission::Mission& mission,
+                                                    const plan::Plan& plan,
+                                                    const std::filesystem::path& dir,
+                                                    const RenderAllOptions& options = {});
 
 }  // namespace uavplan::render

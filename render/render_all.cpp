@@ -10,6 +10,7 @@ namespace uavplan::render {
 std::vector<std::filesystem::path> render_all(const mission::Mission& m, const plan::Plan& plan,
                                               const std::filesystem::path& dir,
                                               const RenderAllOptions& o) {
+  if (plan.is_fleet()) return render_fleet_all(m, plan, dir, o);
   std::filesystem::create_directories(dir);
   std::vector<std::filesystem::path> out;
   RenderOptions v = o.view3d;

@@ -22,3 +22,6 @@ if(UAVPLAN_MPI)
 endif()
 uavplan_add_test(test_app_geo SOURCES geo_cli_test.cpp lsan_suppressions.cpp
   LIBS uavplan::app_cli uavplan::mission nlohmann_json::nlohmann_json)
+# verify and render on the hand-computed fleet fixtures (tests/app/fixtures/fleet).
+uavplan_add_test(test_app_fleet SOURCES fleet_cli_test.cpp lsan_suppressions.cpp
+  LIBS uavplan::app_cli)

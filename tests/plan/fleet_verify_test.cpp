@@ -2,7 +2,11 @@
 // hand-computed two-UAV plan passes, and each rule broken on its own gives its violation.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "plan/plan_io.hpp"
 #include "plan/verify.hpp"
@@ -71,6 +75,38 @@ Plan fleet_plan() {
   return p;
 }
 
+/// fleet_plan with a waiting 3 s on the start pad (it holds it 0–3 s; every later time +3 s)
+/// while b's hold starts at 2 s: the pad of [0, 0] holds both from 2 s to 3 s. a then passes
+/// 14.1 m from b's take-off at 5 s (more than the fixture mission's 10 m separation).
+Plan overbooked_plan() {
+  Plan p = fleet_plan();
+  auto& a = p.fleet[0];
+  a.trajectory[0].wait_s = 3.0;
+  for (std::size_t i = 1; i < a.trajectory.size(); ++i) a.trajectory[i].t_s += 3.0;
+  a.summary.time_s = 52.0;
+  p.fleet_summary = {52.0, 91.0, 16.0, 85.0, 6.0};
+  p.pads = {{{0, 0}, 0, "a", 0.0, 3.0},
+            {{0, 0}, 0, "b", 2.0, 5.0},
+            {{0, 2}, 0, "a", 24.0, 29.0},
+            {{2, 0}, 0, "b", 39.0, 52.0},
+            {{2, 2}, 0, "a", 52.0, 52.0}};
+  return p;
+}
+
+/// fleet_plan with b hovering 90 s instead of 10 s: 0.9 of a battery from 0.87.
+Plan hover_drain_plan() {
+  Plan p = fleet_plan();
+  p.fleet[1].trajectory[2].wait_s = 90.0;
+  return p;
+}
+
+/// fleet_plan without b's landing in the pads list.
+Plan pads_missing_plan() {
+  Plan p = fleet_plan();
+  p.pads.erase(p.pads.begin() + 3);
+  return p;
+}
+
 const Violation* first_of(const VerifyReport& r, ViolationKind k) {
   for (const auto& v : r.violations) {
     if (v.kind == k) return &v;
@@ -91,9 +127,7 @@ TEST(FleetVerify, TheHandComputedPlanPasses) {
 }
 
 TEST(FleetVerify, AHoverThatDrainsTheBatteryBelowZero) {
-  Plan p = fleet_plan();
-  p.fleet[1].trajectory[2].wait_s = 90.0;  // 0.9 of a battery from 0.87
-  const VerifyReport r = verify_plan(fleet_mission(), p);
+  const VerifyReport r = verify_plan(fleet_mission(), hover_drain_plan());
   const Violation* v = first_of(r, ViolationKind::battery_below_min);
   ASSERT_NE(v, nullptr) << kinds(r);
   EXPECT_EQ(v->uav, "b");
@@ -123,21 +157,9 @@ TEST(FleetVerify, WaitingOnThePadIsFreeButHoveringIsNot) {
 }
 
 TEST(FleetVerify, APadDoubleBookedByOneSecond) {
-  // a waits 3 s on the start pad (holds it 0–3 s; every later time +3 s) while b's hold starts
-  // at 2 s: the pad of [0, 0] holds both from 2 s to 3 s.
   mission::Mission m = fleet_mission();
   m.uav.separation_m = 10.0;  // a passes 14.1 m from b's take-off at 5 s (hand-computed)
-  Plan p = fleet_plan();
-  auto& a = p.fleet[0];
-  a.trajectory[0].wait_s = 3.0;
-  for (std::size_t i = 1; i < a.trajectory.size(); ++i) a.trajectory[i].t_s += 3.0;
-  a.summary.time_s = 52.0;
-  p.fleet_summary = {52.0, 91.0, 16.0, 85.0, 6.0};
-  p.pads = {{{0, 0}, 0, "a", 0.0, 3.0},
-            {{0, 0}, 0, "b", 2.0, 5.0},
-            {{0, 2}, 0, "a", 24.0, 29.0},
-            {{2, 0}, 0, "b", 39.0, 52.0},
-            {{2, 2}, 0, "a", 52.0, 52.0}};
+  Plan p = overbooked_plan();
   const VerifyReport r = verify_plan(m, p);
   ASSERT_EQ(r.violations.size(), 2u) << format_report(r);
   const Violation& v = r.violations[0];
@@ -172,9 +194,7 @@ TEST(FleetVerify, SeparationAtTheClosestApproach) {
 }
 
 TEST(FleetVerify, ThePadsListMustListEveryHold) {
-  Plan p = fleet_plan();
-  p.pads.erase(p.pads.begin() + 3);  // b's landing at [2, 0]
-  const VerifyReport r = verify_plan(fleet_mission(), p);
+  const VerifyReport r = verify_plan(fleet_mission(), pads_missing_plan());
   ASSERT_EQ(r.violations.size(), 1u) << format_report(r);
   EXPECT_EQ(r.violations[0].kind, ViolationKind::pad_schedule);
   EXPECT_EQ(r.violations[0].uav, "b");
@@ -212,6 +232,23 @@ TEST(FleetVerify, TheFleetMustBeTheMissions) {
   r = verify_plan(small_mission(), fleet_plan());
   ASSERT_EQ(r.violations.size(), 1u) << format_report(r);
   EXPECT_EQ(r.violations[0].kind, ViolationKind::fleet);
+}
+
+// The plan files of tests/app/fixtures/fleet (for the CLI tests and by hand) are these plans;
+// UAVPLAN_WRITE_FIXTURES=1 rewrites them.
+TEST(FleetVerify, TheCliFixturesAreThesePlans) {
+  const std::filesystem::path dir =
+      std::filesystem::path(UAVPLAN_SOURCE_DIR) / "tests" / "app" / "fixtures" / "fleet";
+  const std::vector<std::pair<std::string, Plan>> plans{
+      {"plan-ok.json", fleet_plan()},
+      {"plan-overbooked.json", overbooked_plan()},
+      {"plan-hover-drain.json", hover_drain_plan()},
+      {"plan-pads-missing.json", pads_missing_plan()}};
+  const char* write = std::getenv("UAVPLAN_WRITE_FIXTURES");
+  for (const auto& [name, plan] : plans) {
+    if (write != nullptr && std::string(write) == "1") write_plan_atomic(plan, dir / name);
+    EXPECT_EQ(read_plan(dir / name), plan) << name;
+  }
 }
 
 }  // namespace
