@@ -235,6 +235,13 @@ TEST(FleetHover, LinearAndRotaryWing) {
   // Eq. 12 at V = 0 is P0 + Pi = 79.86 + 88.63 = 168.49 W (the defaults); 89.2 Wh = 321 120 J:
   // 30 s of hover take 5054.7 J = 0.0157408 of a battery.
   EXPECT_NEAR(detail::hover_energy(uav, 30.0), 168.49 * 30.0 / 321120.0, 1e-12);
+  // The planner's model (mission::hover_energy) is the oracle the verifier's own copy must match.
+  for (const auto model : {mission::EnergyModel::linear, mission::EnergyModel::rotary_wing}) {
+    uav.energy_model = model;
+    for (double w : {0.5, 30.0, 600.0}) {
+      EXPECT_NEAR(detail::hover_energy(uav, w), mission::hover_energy(uav, w), 1e-12) << w;
+    }
+  }
 }
 
 }  // namespace
