@@ -123,7 +123,16 @@ VerifyReport verify_fleet(const mission::Mission& m, const Plan& p, const Verify
   double wait_s = 0.0;
   for (std::size_t u = 0; u < m.fleet.size(); ++u) {
     const FleetMember& f = p.fleet[u];
-    const mission::Mission mu = m.for_uav(u);
+    mission::Mission mu = m.for_uav(u);
+    // Every UAV's start is a power station of the fleet (docs/fleet.md): the others' starts
+    // stay stations for this UAV too (it may recharge there).
+    for (const mission::FleetUav& other : m.fleet) {
+      if (!mu.is_power_station(other.start)) {
+        mu.power_stations.push_back(other.start);
+        mu.power_station_pads.resize(mu.power_stations.size() - 1, 1);
+        mu.power_station_pads.push_back(m.pads_at(other.start));
+      }
+    }
     const Plan pu = member_plan(p, f);
     if (!f.feasible) {
       Violation v = fleet_viol("the fleet plan is feasible, but UAV " + f.id + " says it is not" +

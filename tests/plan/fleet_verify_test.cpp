@@ -234,6 +234,33 @@ TEST(FleetVerify, TheFleetMustBeTheMissions) {
   EXPECT_EQ(r.violations[0].kind, ViolationKind::fleet);
 }
 
+TEST(FleetVerify, AnotherUavsStartIsAStationToo) {
+  // No listed stations; a third UAV "c" starts at [0, 2] at 100 s, climbs 10 m and lands there
+  // again (0.015 and 0.01 of a battery, 1 s each): a's recharge at [0, 2] is at a station.
+  mission::Mission m = fleet_mission();
+  m.power_stations.clear();
+  m.fleet.push_back({"c", {0, 2}, {0, 2}, 100.0});
+  Plan p = fleet_plan();
+  FleetMember c;
+  c.id = "c";
+  c.feasible = true;
+  c.route = {{{0, 2}, 1.0, false}};
+  c.trajectory = {wp(100.0, 250, 50, 0, 1.0, WaypointEvent::takeoff), wp(101.0, 250, 50, 10, 0.985),
+                  wp(102.0, 250, 50, 0, 0.975, WaypointEvent::land)};
+  c.summary = {102.0, 20.0, 0.025, 0.975, 0, 0};
+  p.fleet.push_back(c);
+  p.fleet_summary = {102.0, 190.0, 13.0, 85.0, 105.0};
+  p.pads = {{{0, 0}, 0, "a", 0.0, 0.0},     {{0, 0}, 0, "b", 2.0, 5.0},
+            {{0, 2}, 0, "a", 21.0, 26.0},   {{0, 2}, 0, "c", 100.0, 100.0},
+            {{0, 2}, 0, "c", 102.0, 102.0}, {{2, 0}, 0, "b", 39.0, 102.0},
+            {{2, 2}, 0, "a", 49.0, 102.0}};
+  const VerifyReport r = verify_plan(m, p);
+  EXPECT_TRUE(r.ok()) << format_report(r);
+  m.fleet.pop_back();  // without c, [0, 2] is no station: a recharges off a pad
+  p.fleet.pop_back();
+  EXPECT_EQ(verify_plan(m, p).count(ViolationKind::recharge_off_pad), 1u);
+}
+
 // The plan files of tests/app/fixtures/fleet (for the CLI tests and by hand) are these plans;
 // UAVPLAN_WRITE_FIXTURES=1 rewrites them.
 TEST(FleetVerify, TheCliFixturesAreThesePlans) {
