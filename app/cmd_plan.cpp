@@ -1,4 +1,5 @@
 // `uavplan plan`: the product's main job (SPEC "Command line"), and `uavplan verify`.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -118,9 +119,35 @@ int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& /*err
   return rep.ok() ? kExitOk : kExitInfeasible;
 }
 
+namespace {
+
+/// render draws a fleet plan with its mission's UAVs: the plan must have them, and its pads may
+/// name only them (verify reports such plans; render cannot draw them).
+void check_fleet_for_render(const mission::Mission& m, const plan::Plan& p,
+                            const std::filesystem::path& plan_file) {
+  if (!p.is_fleet() && m.fleet.empty()) return;
+  std::string want, got;
+  for (const auto& f : m.fleet) want += (want.empty() ? "" : ", ") + f.id;
+  for (const auto& f : p.fleet) got += (got.empty() ? "" : ", ") + f.id;
+  if (want != got) {
+    throw mission::InputError(plan_file.string(), "/fleet",
+                              "expected the mission's fleet [" + want + "], got [" + got + "]");
+  }
+  for (std::size_t i = 0; i < p.pads.size(); ++i) {
+    const auto& id = p.pads[i].uav;
+    if (std::none_of(p.fleet.begin(), p.fleet.end(), [&id](const auto& f) { return f.id == id; })) {
+      throw mission::InputError(plan_file.string(), "/pads/" + std::to_string(i) + "/uav",
+                                "expected the id of a UAV of the fleet, got \"" + id + "\"");
+    }
+  }
+}
+
+}  // namespace
+
 int cmd_render(const RenderCliOptions& o, std::ostream& /*out*/, std::ostream& err) {
   const mission::Mission m = mission::read_mission(o.mission);
   const plan::Plan p = plan::read_plan(o.plan);
+  check_fleet_for_render(m, p, o.plan);
   std::filesystem::create_directories(o.output_dir);
   render::RenderAllOptions ro;
   ro.view3d.width_px = o.width_px;

@@ -69,5 +69,20 @@ TEST(FleetCli, RenderWritesTheFleetImages) {
   fs::remove_all(dir);
 }
 
+TEST(FleetCli, RenderRefusesAPlanOfAnotherFleet) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("uavplan_fleet_cli2_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  // The fleet plan with a one-UAV mission: refused before anything is drawn.
+  const std::string one_uav =
+      (fs::path(UAVPLAN_SOURCE_DIR) / "data" / "fixtures" / "spec-example.json").string();
+  const auto r = run({"render", one_uav, fixture("plan-ok.json"), "-o", dir.string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("plan-ok.json: /fleet: expected the mission's fleet [], got [a, b]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "3d_overview.png"));
+}
+
 }  // namespace
 }  // namespace uavplan
