@@ -315,6 +315,7 @@ PYBIND11_MODULE(_core, m) {
                              })
       .def_readonly("t_s", &plan::Violation::t_s)
       .def_readonly("samples", &plan::Violation::samples)
+      .def_readonly("uav", &plan::Violation::uav)
       .def("__repr__", [](const plan::Violation& v) {
         return std::string("Violation(") + to_string(v.kind) + ": " + v.message + ")";
       });
@@ -322,6 +323,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("ok", &plan::VerifyReport::ok)
       .def_readonly("violations", &plan::VerifyReport::violations)
       .def_readonly("coarse_only", &plan::VerifyReport::coarse_only)
+      .def_readonly("uavs", &plan::VerifyReport::uavs)
       .def_readonly("waypoints", &plan::VerifyReport::waypoints)
       .def_readonly("segments", &plan::VerifyReport::segments)
       .def_readonly("samples", &plan::VerifyReport::samples)
