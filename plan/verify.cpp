@@ -6,6 +6,7 @@
 #include <string>
 
 #include "plan/detail/verifier.hpp"
+#include "plan/detail/verify_fleet.hpp"
 
 namespace uavplan::plan {
 
@@ -65,6 +66,14 @@ const char* to_string(ViolationKind k) {
       return "time_order";
     case ViolationKind::summary:
       return "summary";
+    case ViolationKind::pad_overbooked:
+      return "pad_overbooked";
+    case ViolationKind::pad_schedule:
+      return "pad_schedule";
+    case ViolationKind::separation:
+      return "separation";
+    case ViolationKind::fleet:
+      return "fleet";
   }
   return "?";
 }
@@ -97,6 +106,8 @@ VerifyReport verify_plan(const mission::Mission& mission, const Plan& plan,
       !positive(mission.uav.speed_mps) || !positive(mission.uav.endurance_s)) {
     throw std::invalid_argument("verify_plan: the mission's grid or UAV parameters are not valid");
   }
+  if (plan.is_fleet() || !mission.fleet.empty())
+    return detail::verify_fleet(mission, plan, options);
   detail::Verifier v(mission, plan, options);
   return v.run();
 }
@@ -105,6 +116,7 @@ std::string format_report(const VerifyReport& report) {
   std::string out;
   for (const Violation& v : report.violations) {
     std::string line = to_string(v.kind);
+    if (!v.uav.empty()) line += " uav " + v.uav;
     if (v.route_index >= 0) line += " route step " + std::to_string(v.route_index);
     if (v.waypoint_index >= 0) line += " waypoint " + std::to_string(v.waypoint_index);
     if (v.segment_index >= 0) {
@@ -117,10 +129,12 @@ std::string format_report(const VerifyReport& report) {
     line += ": " + v.message + "\n";
     out += line;
   }
-  const std::string what = report.coarse_only
-                               ? std::string("coarse-only plan")
-                               : std::to_string(report.waypoints) + " waypoints, " +
-                                     std::to_string(report.samples) + " points sampled";
+  const std::string fleet =
+      report.uavs > 0 ? "fleet of " + std::to_string(report.uavs) + " UAVs, " : std::string();
+  const std::string what =
+      fleet + (report.coarse_only ? std::string("coarse-only plan")
+                                  : std::to_string(report.waypoints) + " waypoints, " +
+                                        std::to_string(report.samples) + " points sampled");
   if (report.ok()) {
     out += "verify: OK (" + what + ")\n";
   } else {

@@ -21,6 +21,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mission/mission.hpp"
@@ -207,6 +208,61 @@ void render_coverage_map(const mission::Mission& mission, double altitude_m,
 Eigen::Vector2d coverage_map_px(const mission::Mission& mission, const FigureOptions& options,
                                 const Eigen::Vector2d& p_W);
 
+/// One bar of the pad timeline: a UAV holding a pad over [from_s, to_s] (to_s = +inf: it landed
+/// there for good; drawn to the right edge, ending in an arrow), with the parts spent waiting
+/// hatched.
+struct PadBar {
+  int row{0};  ///< index into PadTimeline::rows (row 0 is drawn on top)
+  int uav{0};  ///< index into PadTimeline::uavs: its colour (tab10 cycle) and label
+  double from_s{0.0};
+  double to_s{0.0};
+  std::vector<std::pair<double, double>> waits;  ///< hatched sub-intervals (s)
+};
+
+/// The input of render_pad_timeline: one row per pad (e.g. "[2, 2] pad 1"), or any other lane
+/// the caller wants to show (UAVs hovering while they wait), and the bars.
+struct PadTimeline {
+  std::vector<std::string> rows;
+  std::vector<std::string> uavs;
+  std::vector<PadBar> bars;
+};
+
+/// The pad timeline of a fleet plan: a Gantt chart of pads × time (min), one bar per hold in
+/// its UAV's colour, waits hatched, a legend of the UAVs. Throws std::invalid_argument without
+/// rows, for a bar outside the rows or UAVs, or for times that are not finite (to_s may be
+/// +inf) or that end before they start.
+void render_pad_timeline(const PadTimeline& timeline, const FigureOptions& options,
+                         const std::filesystem::path& png);
+
+/// One UAV's battery against time: the polyline (t_s, battery) through arrivals and departures
+/// (a recharge is a vertical jump, a hover wait a slope, a wait on the ground a flat line), and
+/// the recharge stops (t_s, arrival battery).
+struct BatterySeries {
+  std::string label;
+  std::vector<std::pair<double, double>> points;
+  std::vector<std::pair<double, double>> recharges;
+};
+
+/// The battery of every UAV of a fleet in one figure: one line each (tab10 cycle, in order),
+/// recharge stops marked, the min_battery line. Throws std::invalid_argument without series or
+/// with times that are not finite.
+void render_fleet_battery(std::span<const BatterySeries> series, double min_battery,
+                          const FigureOptions& options, const std::filesystem::path& png);
+
+/// One UAV of a fleet for the 3D image: its id, start and destination cells (drawn like the
+/// single plan's start and destination) and its trajectory.
+struct FleetTrack {
+  std::string id;
+  geometry::MacroCell start;
+  geometry::MacroCell destination;
+  std::vector<plan::Waypoint> trajectory;
+};
+
+/// The 3D image of a fleet: the mission as render_mission_3d draws it, with every UAV's
+/// trajectory in its own colour (tab10 cycle, in order), events marked and a legend of the UAVs.
+void render_fleet_3d(const mission::Mission& mission, std::span<const FleetTrack> tracks,
+                     const RenderOptions& options, const std::filesystem::path& png);
+
 /// What render_all writes.
 struct RenderAllOptions {
   RenderOptions view3d;  ///< view is overridden for the two 3D images
@@ -218,10 +274,33 @@ struct RenderAllOptions {
 
 /// The standard set for a plan into dir (created if needed): 3d_overview.png, 3d_top.png,
 /// policy.png, battery.png, coverage.png (only with base stations), convergence.png (only with
-/// deltas). Returns the files written, in that order.
+/// deltas). Returns the files written, in that order. A fleet plan gets render_fleet_all's set.
 std::vector<std::filesystem::path> render_all(const mission::Mission& mission,
                                               const plan::Plan& plan,
                                               const std::filesystem::path& dir,
                                               const RenderAllOptions& options = {});
+
+/// The pad timeline of a fleet plan: a row per pad in its `pads` (by cell, pad; labelled with
+/// the plan's 0-based pad number), a bar per hold with the waits on the pad hatched (wait_s of
+/// the take-off or recharge that starts the hold), then a row per UAV that hovers at `wait`
+/// waypoints. Throws std::invalid_argument for a hold of a UAV that is not in the fleet.
+PadTimeline pad_timeline_of(const mission::Mission& mission, const plan::Plan& plan);
+
+/// The battery of every UAV of a fleet plan against time: arrivals, departures after recharges
+/// (full) and waits (a hover's energy, mission::hover_energy; free on a pad).
+std::vector<BatterySeries> battery_series_of(const mission::Mission& mission,
+                                             const plan::Plan& plan);
+
+/// The UAVs of a fleet plan for render_fleet_3d (a coarse-only plan's routes centre to centre at
+/// the middle altitude, as for one UAV).
+std::vector<FleetTrack> fleet_tracks_of(const mission::Mission& mission, const plan::Plan& plan);
+
+/// The standard set for a fleet plan into dir: 3d_overview.png, 3d_top.png (every UAV in its
+/// colour), pads.png (the pad timeline) and battery.png (every UAV) when the plan has
+/// trajectories, coverage.png with base stations. Returns the files written, in that order.
+std::vector<std::filesystem::path> render_fleet_all(const mission::Mission& mission,
+                                                    const plan::Plan& plan,
+                                                    const std::filesystem::path& dir,
+                                                    const RenderAllOptions& options = {});
 
 }  // namespace uavplan::render
