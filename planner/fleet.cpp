@@ -424,15 +424,18 @@ class FleetPlanning {
     return stitch(ref.pieces, m_.uav);
   }
 
-  void finish_summary_and_pads(const std::vector<std::vector<Hold>>& holds) {
+  // `arrivals`: every UAV's arrival in mission time (its departure and waits included).
+  void finish_summary_and_pads(const std::vector<std::vector<Hold>>& holds,
+                               const std::vector<double>& arrivals) {
     plan::Plan& p = res_.plan;
     plan::FleetSummary& s = p.fleet_summary;
     s = {};
-    for (const auto& f : p.fleet) {
-      s.makespan_s = std::max(s.makespan_s, f.summary.time_s);
-      s.sum_time_s += f.summary.time_s;
-      for (const auto& w : f.trajectory) s.wait_s += w.wait_s;
+    for (double a : arrivals) {
+      s.makespan_s = std::max(s.makespan_s, a);
+      s.sum_time_s += a;
     }
+    for (const auto& f : p.fleet)
+      for (const auto& w : f.trajectory) s.wait_s += w.wait_s;
     // Pads: per cell, holds by start time, each on the lowest pad free then.
     std::vector<Hold> all;
     for (const auto& h : holds) all.insert(all.end(), h.begin(), h.end());
@@ -482,10 +485,11 @@ class FleetPlanning {
     coarse_notes();
     const double tick = fo_.tick_s;
     std::vector<std::vector<Hold>> holds(m_.fleet.size());
+    std::vector<double> arrivals;
     for (std::size_t i = 0; i < m_.fleet.size(); ++i) {
       const coarse::FleetPath& p = coarse_.paths[i];
       plan::FleetMember& f = res_.plan.fleet[i];
-      f.summary.time_s = p.arrival_tick * tick;
+      arrivals.push_back(p.arrival_tick * tick);
       f.summary.coarse_steps = static_cast<int>(p.stops.size()) - 1;
       f.summary.distance_m = f.summary.coarse_steps * m_.grid.cell_m;
       f.summary.energy =
@@ -499,7 +503,13 @@ class FleetPlanning {
         }
       }
     }
-    finish_summary_and_pads(holds);
+    for (auto& f : res_.plan.fleet) {
+      // A member's own coarse-only accounting (SPEC --coarse-only), as a one-UAV plan's: flight
+      // and recharge time, without its departure and waits (those are in the fleet summary).
+      f.summary.time_s =
+          f.summary.distance_m / m_.uav.speed_mps + f.summary.recharges * m_.uav.recharge_s;
+    }
+    finish_summary_and_pads(holds, arrivals);
     double waits = 0.0;
     for (std::size_t i = 0; i < m_.fleet.size(); ++i) {
       waits += coarse_.paths[i].wait_ticks(coarse::to_ticks(m_.uav.recharge_s, tick)) * tick;
@@ -575,6 +585,7 @@ class FleetPlanning {
                   why + " (fine level, after " + std::to_string(k) + " scheduling orders)");
     res_.stats.fine_conflicts_resolved = conflicts;
     std::vector<std::vector<Hold>> holds(k);
+    std::vector<double> arrivals(k, 0.0);
     for (std::size_t j = 0; j < timed.size(); ++j) {
       const std::size_t u = ids[j];
       plan::FleetMember& f = res_.plan.fleet[u];
@@ -584,8 +595,9 @@ class FleetPlanning {
       one.trajectory = f.trajectory;
       f.summary = summarize(one, m_.uav);
       holds[u] = holds_of(timed[j], u, m_.uav.recharge_s);
+      arrivals[u] = f.summary.time_s;
     }
-    finish_summary_and_pads(holds);
+    finish_summary_and_pads(holds, arrivals);
     plan::FleetSummary& s = res_.plan.fleet_summary;
     s.lower_bound_s = lb;
     s.gap_s = s.sum_time_s - lb;

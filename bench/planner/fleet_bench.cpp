@@ -1,5 +1,5 @@
 // bench_fleet — issue 13 §3: the coarse fleet planner (coarse/fleet.hpp) on random fleets.
-// 20 × 20 and 40 × 40 maps with the paper's move costs (0.1 of a battery, 60 s), 6 % of the
+// 20 × 20 and 40 × 40 maps with the paper's move costs (0.1 of a battery, 60 s), 4 % of the
 // cells 1-pad power stations, 8 % no-fly, every UAV's start a station; 2–16 UAVs with random
 // start and destination (each feasible alone) crossing at least half the grid; recharges drawn
 // from {60, 120, …, 300} s per trial; ticks of 60 s. Per row (TRIALS fleets): median plan time,
@@ -33,7 +33,7 @@ Row one_trial(int n, int agents, std::uint32_t seed, std::int64_t max_nodes) {
   std::vector<int> cells;
   for (int i = 1; i + 1 < n * n; ++i) cells.push_back(i);
   std::shuffle(cells.begin(), cells.end(), rng);
-  const int stations = n * n * 6 / 100, no_fly = n * n * 8 / 100;
+  const int stations = n * n * 4 / 100, no_fly = n * n * 8 / 100;
   std::vector<int> pads(static_cast<std::size_t>(n * n), 0);
   std::size_t next = 0;
   for (int i = 0; i < stations; ++i, ++next) {
