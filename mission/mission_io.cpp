@@ -349,7 +349,11 @@ std::vector<geometry::MacroCell> read_power_stations(const Reader& r, const json
     geometry::MacroCell c;
     int n = 1;
     if (j[i].is_object()) {
-      const Obj o(r, j[i], child(p, i), {"cell", "lat_deg", "lon_deg", "pads"});
+      // A geo-referenced entry without the fleet keys keeps its own key list (and the
+      // "did you mean" of its messages).
+      const bool fleet_keys = j[i].contains("cell") || j[i].contains("pads");
+      const Obj o = fleet_keys ? Obj(r, j[i], child(p, i), {"cell", "lat_deg", "lon_deg", "pads"})
+                               : Obj(r, j[i], child(p, i), {"lat_deg", "lon_deg"});
       if (const json* v = o.find("pads"))
         n = static_cast<int>(r.integer(*v, o.at("pads"), 1, kMaxPads));
       if (const json* v = o.find("cell")) {
