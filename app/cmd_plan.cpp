@@ -1,9 +1,11 @@
 // `uavplan plan`: the product's main job (SPEC "Command line"), and `uavplan verify`.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "app/cmd_plan_fleet.hpp"
 #include "app/commands.hpp"
 #include "app/plan_commands.hpp"
 #include "mission/mission_io.hpp"
@@ -55,6 +57,13 @@ int cmd_plan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   if (o.output && o.output->has_parent_path() &&
       !std::filesystem::is_directory(o.output->parent_path())) {
     throw mission::InputError(o.output->string(), "", "the output folder does not exist");
+  }
+  if (!m.fleet.empty()) {
+    if (o.save_state) {
+      throw mission::InputError("--save-state", "",
+                                "expected a one-UAV mission (replan refuses fleets), got a fleet");
+    }
+    return cmd_plan_fleet(m, po, o, out, err);
   }
   if (o.save_state) {
     // What `replan --state` can start from: a full plan of a method that re-plans mid-flight.
@@ -165,9 +174,35 @@ int cmd_verify(const VerifyCliOptions& o, std::ostream& out, std::ostream& /*err
   return rep.ok() ? kExitOk : kExitInfeasible;
 }
 
+namespace {
+
+/// render draws a fleet plan with its mission's UAVs: the plan must have them, and its pads may
+/// name only them (verify reports such plans; render cannot draw them).
+void check_fleet_for_render(const mission::Mission& m, const plan::Plan& p,
+                            const std::filesystem::path& plan_file) {
+  if (!p.is_fleet() && m.fleet.empty()) return;
+  std::string want, got;
+  for (const auto& f : m.fleet) want += (want.empty() ? "" : ", ") + f.id;
+  for (const auto& f : p.fleet) got += (got.empty() ? "" : ", ") + f.id;
+  if (want != got) {
+    throw mission::InputError(plan_file.string(), "/fleet",
+                              "expected the mission's fleet [" + want + "], got [" + got + "]");
+  }
+  for (std::size_t i = 0; i < p.pads.size(); ++i) {
+    const auto& id = p.pads[i].uav;
+    if (std::none_of(p.fleet.begin(), p.fleet.end(), [&id](const auto& f) { return f.id == id; })) {
+      throw mission::InputError(plan_file.string(), "/pads/" + std::to_string(i) + "/uav",
+                                "expected the id of a UAV of the fleet, got \"" + id + "\"");
+    }
+  }
+}
+
+}  // namespace
+
 int cmd_render(const RenderCliOptions& o, std::ostream& /*out*/, std::ostream& err) {
   const mission::Mission m = mission::read_mission(o.mission);
   const plan::Plan p = plan::read_plan(o.plan);
+  check_fleet_for_render(m, p, o.plan);
   std::filesystem::create_directories(o.output_dir);
   render::RenderAllOptions ro;
   ro.view3d.width_px = o.width_px;

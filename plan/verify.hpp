@@ -17,6 +17,11 @@
 //    energy model with recharges only over power-station pads; t_s non-decreasing;
 //    battery ≥ min_battery; summary consistent.
 // A plan that says feasible: false is not verified: the report holds one `infeasible` entry.
+// Fleet plans (SPEC "Several UAVs sharing power stations", docs/fleet.md): every UAV as above
+// from its depart_s, with its waits (hover energy in the air, free on a pad); the fleet summary;
+// no more UAVs on a station than it has pads at any instant (holds derived from the trajectories
+// and matched against the plan's `pads`); airborne UAVs ≥ separation_m apart at every instant
+// (exact closest approach of each pair of straight constant-velocity segments, not sampled).
 #pragma once
 
 #include <Eigen/Core>
@@ -58,6 +63,11 @@ enum class ViolationKind {
   time_mismatch,       ///< waypoint t_s differs from length/speed + recharge_s
   time_order,          ///< t_s decreases
   summary,             ///< a summary field disagrees with the recomputed one
+  // Fleets (SPEC "Several UAVs sharing power stations").
+  pad_overbooked,  ///< a station holds more UAVs than it has pads at some instant
+  pad_schedule,    ///< the plan's `pads` list disagrees with the holds its trajectories make
+  separation,      ///< two airborne UAVs closer than uav.separation_m
+  fleet,           ///< the plan's fleet does not match the mission's (ids, count, summary)
 };
 const char* to_string(ViolationKind k);
 
@@ -72,8 +82,9 @@ struct Violation {
   std::optional<Eigen::Vector3d> position_m;
   std::optional<geometry::MacroCell> cell;
   std::optional<double> t_s;  ///< recomputed time at the place
-  int samples{0};  ///< sampled checks: how many samples of the segment fail (the first is shown);
-                   ///< 0 for the exact segment clearance
+  std::string uav;  ///< fleet plans: the UAV's id ("u1"; "u1, u2" for a pair); empty otherwise
+  int samples{0};   ///< sampled checks: how many samples of the segment fail (the first is shown);
+                    ///< 0 for the exact segment clearance
 };
 
 /// Sampling step and tolerances (docs/plan.md explains each choice).
@@ -108,7 +119,8 @@ struct VerifyOptions {
 struct VerifyReport {
   std::vector<Violation> violations;
   bool coarse_only{false};
-  std::size_t waypoints{0};
+  std::size_t uavs{0};       ///< fleet plans: the number of UAVs (0 for a one-UAV plan)
+  std::size_t waypoints{0};  ///< fleet plans: of every UAV
   std::size_t segments{0};
   std::size_t samples{0};  ///< points tested for bounds / zones / coverage (and waypoints'
                            ///< clearance); segment clearance is exact, not sampled

@@ -4,6 +4,8 @@ add_library(uavplan_render
   convergence_plot.cpp
   sweep_plot.cpp
   battery_plot.cpp
+  fleet_figures.cpp
+  fleet_all.cpp
   coverage_map.cpp
   render_all.cpp
   leg_map.cpp

@@ -37,6 +37,10 @@ for m in data/*.json data/fixtures/*.json; do
   "$uav" validate "$m" >"$work/$name.validate" 2>&1
   echo "validate:$name $? $(digest "$work/$name.validate")"
   plan "$name" "$m"
+  if [ "$name" = fleet ]; then  # minutes a plan: the fleet's default method and its coarse level
+    plan "$name-co" "$m" --coarse-only
+    continue
+  fi
   plan "$name-exact" "$m" --coarse exact
   plan "$name-finexact" "$m" --fine exact
   plan "$name-seed2" "$m" --seed 2

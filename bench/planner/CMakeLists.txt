@@ -8,3 +8,5 @@ uavplan_add_bench(bench_scale SOURCES scale_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission)
 uavplan_add_bench(bench_replan_incremental SOURCES replan_incremental_bench.cpp
                   LIBS uavplan::planner uavplan::plan uavplan::mission uavplan::util)
+# The coarse fleet planner (CBS over pads) on random fleets; README "Fleets".
+uavplan_add_bench(bench_fleet SOURCES fleet_bench.cpp LIBS uavplan::coarse)
