@@ -16,12 +16,6 @@
 
 #include "render/detail/scene.hpp"
 
-// LeakSanitizer (the sanitizer build): fontconfig and OSMesa keep process-lifetime caches that
-// they never free; they are not ours. LSan calls this hook of the executable.
-extern "C" const char* __lsan_default_suppressions();
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfontconfig.so\nleak:libOSMesa.so\n";
-}
 
 namespace uavplan::render {
 namespace {
