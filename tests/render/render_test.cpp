@@ -16,7 +16,6 @@
 
 #include "render/detail/scene.hpp"
 
-
 namespace uavplan::render {
 namespace {
 
