@@ -322,8 +322,10 @@ void write_route(Writer& w, const std::vector<RouteStep>& route, const std::stri
   w.raw("]");
 }
 
+/// `close` goes before the closing bracket of a non-empty list (the one-UAV plan puts it on its
+/// own line, the fleet's members do not).
 void write_waypoints(Writer& w, const std::vector<Waypoint>& traj, const std::string& base,
-                     const char* indent) {
+                     const char* indent, const char* close = "") {
   w.raw("[");
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const Waypoint& p = traj[i];
@@ -349,6 +351,7 @@ void write_waypoints(Writer& w, const std::vector<Waypoint>& traj, const std::st
     }
     w.raw("}");
   }
+  if (!traj.empty()) w.raw(close);
   w.raw("]");
 }
 
@@ -481,45 +484,12 @@ std::string plan_to_json(const Plan& plan) {
   }
   w.raw(plan.policy.empty() ? "]\n  }" : "\n    ]\n  }");
   if (!plan.coarse_only) {
-    w.raw(",\n  \"trajectory\": [");
-    for (std::size_t i = 0; i < plan.trajectory.size(); ++i) {
-      const Waypoint& p = plan.trajectory[i];
-      w.raw(i == 0 ? "\n    {\"t_s\": " : ",\n    {\"t_s\": ");
-      w.number(p.t_s, idx("/trajectory", i, "t_s"));
-      w.raw(", \"position_m\": [");
-      for (Eigen::Index k = 0; k < 3; ++k) {
-        if (k > 0) w.raw(", ");
-        w.number(p.position_m[k], idx("/trajectory", i, "position_m") + "/" + std::to_string(k));
-      }
-      w.raw("], \"battery\": ");
-      w.number(p.battery, idx("/trajectory", i, "battery"));
-      if (p.wait_s != 0.0) {
-        w.raw(", \"wait_s\": ");
-        w.number(p.wait_s, idx("/trajectory", i, "wait_s"));
-      }
-      if (p.event != WaypointEvent::none) {
-        w.raw(", \"event\": \"");
-        w.raw(to_string(p.event));
-        w.raw("\"");
-      }
-      w.raw("}");
-    }
-    w.raw(plan.trajectory.empty() ? "]" : "\n  ]");
+    w.raw(",\n  \"trajectory\": ");
+    write_waypoints(w, plan.trajectory, "/trajectory", "    ", "\n  ");
   }
-  const PlanSummary& s = plan.summary;
-  w.raw(",\n  \"summary\": {\"time_s\": ");
-  w.number(s.time_s, "/summary/time_s");
-  w.raw(", \"distance_m\": ");
-  w.number(s.distance_m, "/summary/distance_m");
-  w.raw(", \"energy\": ");
-  w.number(s.energy, "/summary/energy");
-  w.raw(", \"min_battery\": ");
-  w.number(s.min_battery, "/summary/min_battery");
-  w.raw(", \"recharges\": ");
-  w.integer(s.recharges);
-  w.raw(", \"coarse_steps\": ");
-  w.integer(s.coarse_steps);
-  w.raw("},\n  \"fine\": {\"method\": ");
+  w.raw(",\n  \"summary\": ");
+  write_summary(w, plan.summary, "/summary");
+  w.raw(",\n  \"fine\": {\"method\": ");
   w.string(mission::to_string(plan.fine_method));
   w.raw("},\n  \"seed\": ");
   w.integer(plan.seed);
