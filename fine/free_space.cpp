@@ -56,6 +56,7 @@ std::uint8_t FreeSpace::segment_reasons(const Eigen::Vector3d& a_W, const Eigen:
   // lattice would miss a box corner passed between two samples.
   std::uint8_t out = world_.segment_collides(a_W, b_W, safety_radius_m_) ? kObstacle : kFree;
   if (out != kFree && !all_reasons) return out;
+  if (skip_zones && skip_coverage && samples_inside_open_cells(a_W, b_W)) return out;
   for (long i = 0; i <= n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n);
     const Eigen::Vector3d p = a_W + t * (b_W - a_W);
@@ -72,6 +73,37 @@ std::uint8_t FreeSpace::segment_reasons(const Eigen::Vector3d& a_W, const Eigen:
     if (out != kFree && !all_reasons) return out;
   }
   return out;
+}
+
+// With zones and coverage settled for the whole segment, a sample can only fail by leaving the
+// area, going below the ground or entering a no-fly cell. Every sample a + t·(b − a) lies in the
+// segment's bounding box up to rounding (≪ the 1 µm pad), and floor(x / cell_m) is monotone in
+// x, so when every macro cell the padded box meets is inside the grid and not no-fly, and both
+// ends are above the ground, every sample passes: the loop would return the same answer. This
+// is the fine level's hottest path (about 40 % of a lazy plan's time before it), since most
+// segments are short moves inside one open cell.
+bool FreeSpace::samples_inside_open_cells(const Eigen::Vector3d& a_W,
+                                          const Eigen::Vector3d& b_W) const {
+  constexpr double kPadM = 1e-6;
+  constexpr long kMaxCells = 16;  // longer segments take the sampled path
+  const geometry::GridSpec& g = world_.grid();
+  if (!(std::min(a_W.z(), b_W.z()) >= kPadM)) return false;
+  const double x0 = std::min(a_W.x(), b_W.x()) - kPadM, x1 = std::max(a_W.x(), b_W.x()) + kPadM;
+  const double y0 = std::min(a_W.y(), b_W.y()) - kPadM, y1 = std::max(a_W.y(), b_W.y()) + kPadM;
+  if (!(x0 >= 0.0 && y0 >= 0.0 && x1 < g.width_m() && y1 < g.height_m())) return false;
+  const long c0 = static_cast<long>(std::floor(x0 / g.cell_m));
+  const long c1 = static_cast<long>(std::floor(x1 / g.cell_m));
+  const long r0 = static_cast<long>(std::floor(y0 / g.cell_m));
+  const long r1 = static_cast<long>(std::floor(y1 / g.cell_m));
+  if ((c1 - c0 + 1) * (r1 - r0 + 1) > kMaxCells) return false;
+  for (long r = r0; r <= r1; ++r) {
+    for (long c = c0; c <= c1; ++c) {
+      const geometry::MacroCell cell{static_cast<int>(r), static_cast<int>(c)};
+      if (!geometry::contains(g, cell)) return false;  // rounding at the far edge
+      if (no_fly_cell_[geometry::macro_index(g, cell)] != 0) return false;
+    }
+  }
+  return true;
 }
 
 bool FreeSpace::segment_free(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const {

@@ -69,6 +69,9 @@ class FreeSpace {
 
  private:
   bool covered_segment_fast(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
+  /// True when every sample of [a_W, b_W] is provably inside the area, above the ground and
+  /// outside the no-fly cells (false: sample them).
+  bool samples_inside_open_cells(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
 
   geometry::World world_;
   channel::CoverageField coverage_;
