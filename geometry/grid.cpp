@@ -51,15 +51,6 @@ std::string to_string(const MacroCell& c) {
   return s;
 }
 
-bool contains(const GridSpec& g, const MacroCell& c) {
-  return c.row >= 0 && c.row < g.rows && c.col >= 0 && c.col < g.cols;
-}
-
-bool contains(const GridSpec& g, const Voxel& v) {
-  return v.row >= 0 && v.row < g.fine_rows && v.col >= 0 && v.col < g.fine_cols && v.level >= 0 &&
-         v.level < g.levels();
-}
-
 MacroCell neighbour(const MacroCell& c, Move m) {
   switch (m) {
     case Move::U:
@@ -77,37 +68,8 @@ MacroCell neighbour(const MacroCell& c, Move m) {
   return c;
 }
 
-Eigen::Vector2d macro_origin_W(const GridSpec& g, const MacroCell& c) {
-  return {c.col * g.cell_m, c.row * g.cell_m};
-}
-
 Eigen::Vector2d macro_center_W(const GridSpec& g, const MacroCell& c) {
   return {(c.col + 0.5) * g.cell_m, (c.row + 0.5) * g.cell_m};
-}
-
-MacroCell macro_cell_of(const GridSpec& g, const Eigen::Vector2d& p_W) {
-  return {static_cast<int>(std::floor(p_W.y() / g.cell_m)),
-          static_cast<int>(std::floor(p_W.x() / g.cell_m))};
-}
-
-std::optional<MacroCell> macro_cell_of_checked(const GridSpec& g, const Eigen::Vector2d& p_W) {
-  if (!std::isfinite(p_W.x()) || !std::isfinite(p_W.y())) return std::nullopt;
-  if (p_W.x() < 0.0 || p_W.y() < 0.0 || p_W.x() >= g.width_m() || p_W.y() >= g.height_m()) {
-    return std::nullopt;
-  }
-  MacroCell c = macro_cell_of(g, p_W);
-  if (!contains(g, c)) return std::nullopt;  // rounding at the far edge
-  return c;
-}
-
-Eigen::Vector3d voxel_center_M(const GridSpec& g, const Voxel& v) {
-  return {(v.col + 0.5) * g.fine_cell_x_m(), (v.row + 0.5) * g.fine_cell_y_m(),
-          g.altitudes_m[static_cast<std::size_t>(v.level)]};
-}
-
-Eigen::Vector3d voxel_center_W(const GridSpec& g, const MacroCell& m, const Voxel& v) {
-  const Eigen::Vector2d o = macro_origin_W(g, m);
-  return voxel_center_M(g, v) + Eigen::Vector3d(o.x(), o.y(), 0.0);
 }
 
 FineCell fine_cell_of_M(const GridSpec& g, const Eigen::Vector2d& p_M) {

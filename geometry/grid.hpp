@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <functional>
@@ -76,8 +77,15 @@ struct GridSpec {
 /// "[row, col]", as SPEC writes cells and every message of the project prints them.
 std::string to_string(const MacroCell& c);
 
-bool contains(const GridSpec& g, const MacroCell& c);
-bool contains(const GridSpec& g, const Voxel& v);
+// The small queries below are inline: the fine level calls them per voxel and per segment
+// sample, millions of times a plan.
+inline bool contains(const GridSpec& g, const MacroCell& c) {
+  return c.row >= 0 && c.row < g.rows && c.col >= 0 && c.col < g.cols;
+}
+inline bool contains(const GridSpec& g, const Voxel& v) {
+  return v.row >= 0 && v.row < g.fine_rows && v.col >= 0 && v.col < g.fine_cols && v.level >= 0 &&
+         v.level < g.levels();
+}
 
 /// Row-major index of a macro cell, r·cols + c.
 inline std::size_t macro_index(const GridSpec& g, const MacroCell& c) {
@@ -123,19 +131,39 @@ Voxel neighbour(const V& v, Move m) {
 }
 
 /// World-frame corner (x, y) of a macro cell's south-west (min) corner.
-Eigen::Vector2d macro_origin_W(const GridSpec& g, const MacroCell& c);
+inline Eigen::Vector2d macro_origin_W(const GridSpec& g, const MacroCell& c) {
+  return {c.col * g.cell_m, c.row * g.cell_m};
+}
 /// World-frame centre of a macro cell, ((c+½)·cell_m, (r+½)·cell_m).
 Eigen::Vector2d macro_center_W(const GridSpec& g, const MacroCell& c);
 /// The macro cell holding p_W (fast: no range check, floor of the coordinates).
-MacroCell macro_cell_of(const GridSpec& g, const Eigen::Vector2d& p_W);
+inline MacroCell macro_cell_of(const GridSpec& g, const Eigen::Vector2d& p_W) {
+  return {static_cast<int>(std::floor(p_W.y() / g.cell_m)),
+          static_cast<int>(std::floor(p_W.x() / g.cell_m))};
+}
 /// The macro cell holding p_W, or std::nullopt outside the area.
-std::optional<MacroCell> macro_cell_of_checked(const GridSpec& g, const Eigen::Vector2d& p_W);
+inline std::optional<MacroCell> macro_cell_of_checked(const GridSpec& g,
+                                                      const Eigen::Vector2d& p_W) {
+  if (!std::isfinite(p_W.x()) || !std::isfinite(p_W.y())) return std::nullopt;
+  if (p_W.x() < 0.0 || p_W.y() < 0.0 || p_W.x() >= g.width_m() || p_W.y() >= g.height_m()) {
+    return std::nullopt;
+  }
+  MacroCell c = macro_cell_of(g, p_W);
+  if (!contains(g, c)) return std::nullopt;  // rounding at the far edge
+  return c;
+}
 
 /// World-frame centre of a fine voxel of a macro cell (its fine cell's centre at
 /// altitude_m[level]).
-Eigen::Vector3d voxel_center_W(const GridSpec& g, const MacroCell& m, const Voxel& v);
 /// Centre of a voxel in its macro cell's local frame.
-Eigen::Vector3d voxel_center_M(const GridSpec& g, const Voxel& v);
+inline Eigen::Vector3d voxel_center_M(const GridSpec& g, const Voxel& v) {
+  return {(v.col + 0.5) * g.fine_cell_x_m(), (v.row + 0.5) * g.fine_cell_y_m(),
+          g.altitudes_m[static_cast<std::size_t>(v.level)]};
+}
+inline Eigen::Vector3d voxel_center_W(const GridSpec& g, const MacroCell& m, const Voxel& v) {
+  const Eigen::Vector2d o = macro_origin_W(g, m);
+  return voxel_center_M(g, v) + Eigen::Vector3d(o.x(), o.y(), 0.0);
+}
 /// The fine cell holding a point given in a macro cell's local frame (fast, unchecked).
 FineCell fine_cell_of_M(const GridSpec& g, const Eigen::Vector2d& p_M);
 std::optional<FineCell> fine_cell_of_M_checked(const GridSpec& g, const Eigen::Vector2d& p_M);
