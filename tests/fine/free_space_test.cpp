@@ -134,6 +134,42 @@ TEST(FreeSpace, SegmentFreeIsExactClearanceAndSampledRest) {
   }
 }
 
+// With no zones and no stations only the area, the ground and the no-fly cells are sampled, and
+// segments inside open cells skip the samples (samples_inside_open_cells): the answer must be
+// the samples' own, also for segments that touch a cell border, the grid's edge or the ground.
+TEST(FreeSpace, OpenCellShortcutKeepsTheSampledAnswer) {
+  mission::Mission m = open_mission();
+  m.no_fly_cells = {{0, 2}, {2, 1}};
+  const FreeSpace s = space_of(m);
+  const double side_m = 3 * m.grid.cell_m;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // Coordinates near the borders 0, 800, 1600, 2400 (exactly on them a quarter of the time).
+  const auto near_border = [&]() {
+    const double border = m.grid.cell_m * std::floor(4.0 * u(rng));
+    const double r = u(rng);
+    return r < 0.25 ? border : border + 30.0 * (u(rng) - 0.5);
+  };
+  int blocked = 0, free_ones = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const bool border = i % 2 == 0;
+    const Eigen::Vector3d a(border ? near_border() : side_m * u(rng),
+                            border ? near_border() : side_m * u(rng),
+                            i % 7 == 0 ? 0.0 : 120.0 * u(rng));
+    const Eigen::Vector3d b =
+        a + Eigen::Vector3d(60 * (u(rng) - 0.5), 60 * (u(rng) - 0.5), 20 * (u(rng) - 0.5));
+    const auto n = static_cast<long>(std::max(1.0, std::ceil((b - a).norm() / 2.0)));
+    std::uint8_t sampled = kFree;
+    for (long k = 0; k <= n; ++k) {
+      sampled |= s.point_reasons(a + (static_cast<double>(k) / static_cast<double>(n)) * (b - a));
+    }
+    ASSERT_EQ(s.segment_reasons(a, b, true), sampled) << "segment " << i;
+    (sampled == kFree ? free_ones : blocked) += 1;
+  }
+  EXPECT_GT(blocked, 200);  // both answers are exercised
+  EXPECT_GT(free_ones, 200);
+}
+
 TEST(FreeSpace, MisuseThrows) {
   const mission::Mission m = open_mission();
   EXPECT_THROW(FreeSpace(m, make_world(m), make_coverage(m), 2.5), std::invalid_argument);
