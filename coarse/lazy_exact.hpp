@@ -52,13 +52,31 @@ inline constexpr double kLazyKeyResolutionS = 1e-9;
 
 /// Minimum-time route from `from` to the destination on the true map behind `map` (evaluated
 /// lazily through `moves`; `map` ends up holding the true values of every evaluated move).
-/// `h_s[cell]`: a lower bound on the time from the cell to the destination, consistent with the
-/// bounds (h[c] ≤ time_s(c, m) + h[neighbour(c, m)] for every open move, h[destination] = 0):
-/// time_to_destination_s(map) on the bounds map is. `from`'s kind must be the true one.
+/// `h_s[cell]`: an ADMISSIBLE lower bound on the time from the cell to the destination on the
+/// true map, whatever the battery there (h[destination] = 0; +inf where no route exists). It
+/// need not be consistent: the search keeps a Pareto set of settled (time, battery) labels per
+/// cell instead of relying on labels being settled in time order. time_to_destination_s (battery
+/// free, consistent) and battery_time_to_destination_s (battery aware, tighter) on the bounds map
+/// both are. `from`'s kind must be the true one.
 /// Same rules, labels and reasons as solve_exact_from; an unreachable destination is diagnosed
 /// by a search that evaluates every move it needs (the component of `from`).
 /// Throws std::invalid_argument as solve_exact_from does, or when h_s has the wrong size.
 Route solve_exact_lazy(MacroMap& map, LazyMoves& moves, const std::vector<double>& h_s,
                        StartState from, LazyExactStats* stats = nullptr);
+
+/// The lazy search's battery-aware heuristic: per cell, the minimum time to the destination
+/// from that cell WITH A FULL BATTERY on `map`, in a relaxation where
+///  - the flight is cut at recharge stops (power stations of `map`, each stop costing
+///    recharge_s, to full), and each piece between stops only has to satisfy
+///    "min-energy path ≤ 1 − min_battery" while it is priced at its min-time path among the
+///    cells from which the stop is within that energy (not both on the same path);
+///  - flying through a power station without stopping is allowed (as with recharge_s > 0).
+/// It never exceeds solve_exact_from(map, {c, b}).time_s for any battery b (proof in the .cpp),
+/// hence, on a bounds map, the true optimum: an admissible heuristic for solve_exact_lazy. Unlike
+/// time_to_destination_s it counts the detours to power stations that the battery forces, which
+/// grow with the route's length. +inf where even the relaxation cannot reach the destination;
+/// 0 at the destination. No-fly cells get +inf. Cost: four searches of one battery's range per
+/// power station (no voxel map), O(stations · range² · log).
+std::vector<double> battery_time_to_destination_s(const MacroMap& map);
 
 }  // namespace uavplan::coarse

@@ -215,7 +215,7 @@ class TwoLevelPlanning {
     }
     lazy_costs_.emplace(*lazy_world_, m_);
     map_.emplace(lazy_costs_->bounds_map(opt_.threads));
-    heuristic_s_ = coarse::time_to_destination_s(*map_);
+    heuristic_s_ = coarse::battery_time_to_destination_s(*map_);
     for (const MacroCell& c : {air_cell_.value_or(m_.start), m_.destination})
       lazy_costs_->resolve(*map_, c);
     const bool airborne = air_cell_.has_value();
@@ -497,7 +497,7 @@ class TwoLevelPlanning {
   const bool lazy_;                      // plans_lazily: the fine level along the search
   std::optional<LazyFineWorld> lazy_world_;
   std::optional<LazyMacroCosts> lazy_costs_;
-  std::vector<double> heuristic_s_;  // lazy: consistent lower bound on the time to go
+  std::vector<double> heuristic_s_;  // lazy: admissible battery-aware time to go
   Clock::time_point coarse_map_t0_;
 };
 
