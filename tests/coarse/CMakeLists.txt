@@ -1,4 +1,4 @@
-uavplan_add_test(test_coarse SOURCES macro_map_test.cpp q_learning_test.cpp exact_test.cpp sweep_test.cpp
+uavplan_add_test(test_coarse SOURCES macro_map_test.cpp q_learning_test.cpp exact_test.cpp lazy_exact_test.cpp sweep_test.cpp
                  mt64_test.cpp
                  coarse_test.cpp
                  LIBS uavplan::coarse)

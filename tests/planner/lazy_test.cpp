@@ -132,49 +132,94 @@ TEST(LazyExact, SameOptimumAndValuesAsTheEagerSolver) {
     const Eager e = eager_of(m, space);
     if (pad_failure(e.fw, m)) continue;
     const coarse::Route re = coarse::solve_exact(e.map);
+    for (int which = 0; which < 2; ++which) {
+      SCOPED_TRACE(which == 0 ? "battery-free h" : "battery-aware h (the planner's)");
+      LazyFineWorld world(m, space, false, 1000);
+      LazyMacroCosts costs(world, m);
+      coarse::MacroMap b = costs.bounds_map(2);
+      const std::vector<double> h =
+          which == 0 ? coarse::time_to_destination_s(b) : coarse::battery_time_to_destination_s(b);
+      costs.resolve(b, m.start);
+      costs.resolve(b, m.destination);
+      coarse::LazyExactStats st;
+      const coarse::Route rl =
+          coarse::solve_exact_lazy(b, costs, h, {to_coarse(m.start), 1.0}, &st);
+      ++total;
+      ASSERT_EQ(rl.feasible, re.feasible) << rl.reason << " / " << re.reason;
+      EXPECT_EQ(rl.reason, re.reason);
+      // Every move the lazy search evaluated holds exactly the eager value.
+      for (int i = 0; i < b.num_cells(); ++i) {
+        for (coarse::Move mv : coarse::kAllMoves) {
+          if (!costs.evaluated(b.cell(i), mv)) continue;
+          ASSERT_EQ(b.open(b.cell(i), mv), e.map.open(b.cell(i), mv));
+          if (!b.open(b.cell(i), mv)) continue;
+          EXPECT_EQ(b.energy(b.cell(i), mv), e.map.energy(b.cell(i), mv));
+          EXPECT_EQ(b.time_s(b.cell(i), mv), e.map.time_s(b.cell(i), mv));
+        }
+        if (costs.resolved(to_geometry(b.cell(i)))) {
+          EXPECT_EQ(b.kind(b.cell(i)), e.map.kind(b.cell(i))) << coarse::to_string(b.cell(i));
+        }
+      }
+      if (!re.feasible) continue;
+      ++feasible;
+      EXPECT_NEAR(rl.time_s, re.time_s, coarse::kLazyKeyResolutionS * (rl.moves() + 1));
+      // The heuristic never exceeds the eager optimum from the start.
+      EXPECT_LE(h[static_cast<std::size_t>(b.index(to_coarse(m.start)))], re.time_s + 1e-9);
+      // The lazy route is a route of the eager map with that time.
+      std::vector<coarse::Cell> cells;
+      std::vector<bool> recharge;
+      for (const coarse::RouteStep& s : rl.steps) {
+        cells.push_back(s.cell);
+        recharge.push_back(s.recharge);
+      }
+      const coarse::Route sim = coarse::simulate_route(e.map, cells, recharge);
+      EXPECT_TRUE(sim.feasible) << sim.reason;
+      EXPECT_NEAR(sim.time_s, re.time_s, 1e-6);
+      same_route += rl.steps == re.steps ? 1 : 0;
+      EXPECT_LE(st.moves_evaluated, static_cast<std::int64_t>(b.num_cells()) * 4);
+    }
+  }
+  EXPECT_GT(feasible, 40);
+  std::printf(
+      "lazy exact (both heuristics): %d solves, %d feasible, %d with the eager route step for "
+      "step\n",
+      total, feasible, same_route);
+}
+
+// The planner's heuristic (battery aware, on the bounds map, no voxel map built) is never above
+// the eager planner's optimum from any cell with any battery: what makes the lazy search exact.
+TEST(LazyExact, BatteryHeuristicNeverAboveTheEagerOptimum) {
+  int compared = 0, above_free = 0;
+  for (const mission::Mission& m : missions()) {
+    SCOPED_TRACE(m.name);
+    const fine::FreeSpace space(m, fine::make_world(m), fine::make_coverage(m));
+    const Eager e = eager_of(m, space);
     LazyFineWorld world(m, space, false, 1000);
     LazyMacroCosts costs(world, m);
-    coarse::MacroMap b = costs.bounds_map(2);
-    const std::vector<double> h = coarse::time_to_destination_s(b);
-    costs.resolve(b, m.start);
-    costs.resolve(b, m.destination);
-    coarse::LazyExactStats st;
-    const coarse::Route rl = coarse::solve_exact_lazy(b, costs, h, {to_coarse(m.start), 1.0}, &st);
-    ++total;
-    ASSERT_EQ(rl.feasible, re.feasible) << rl.reason << " / " << re.reason;
-    EXPECT_EQ(rl.reason, re.reason);
-    // Every move the lazy search evaluated holds exactly the eager value.
-    for (int i = 0; i < b.num_cells(); ++i) {
-      for (coarse::Move mv : coarse::kAllMoves) {
-        if (!costs.evaluated(b.cell(i), mv)) continue;
-        ASSERT_EQ(b.open(b.cell(i), mv), e.map.open(b.cell(i), mv));
-        if (!b.open(b.cell(i), mv)) continue;
-        EXPECT_EQ(b.energy(b.cell(i), mv), e.map.energy(b.cell(i), mv));
-        EXPECT_EQ(b.time_s(b.cell(i), mv), e.map.time_s(b.cell(i), mv));
-      }
-      if (costs.resolved(to_geometry(b.cell(i)))) {
-        EXPECT_EQ(b.kind(b.cell(i)), e.map.kind(b.cell(i))) << coarse::to_string(b.cell(i));
+    const coarse::MacroMap b = costs.bounds_map(2);
+    const std::vector<double> h = coarse::battery_time_to_destination_s(b);
+    const std::vector<double> hf = coarse::time_to_destination_s(b);
+    EXPECT_EQ(world.stats().cells_built, 0);
+    for (int i = 0; i < e.map.num_cells(); ++i) {
+      const coarse::Cell c = e.map.cell(i);
+      if (e.map.is_no_fly(c)) continue;
+      for (double battery : {1.0, 0.6, 0.3}) {
+        const coarse::Route r = coarse::solve_exact_from(e.map, {c, battery});
+        if (!r.feasible) continue;
+        ++compared;
+        ASSERT_LE(h[static_cast<std::size_t>(i)], r.time_s + 1e-9)
+            << coarse::to_string(c) << " battery " << battery;
+        if (battery == 1.0 &&
+            h[static_cast<std::size_t>(i)] > hf[static_cast<std::size_t>(i)] + 1e-9)
+          ++above_free;
       }
     }
-    if (!re.feasible) continue;
-    ++feasible;
-    EXPECT_NEAR(rl.time_s, re.time_s, coarse::kLazyKeyResolutionS * (rl.moves() + 1));
-    // The lazy route is a route of the eager map with that time.
-    std::vector<coarse::Cell> cells;
-    std::vector<bool> recharge;
-    for (const coarse::RouteStep& s : rl.steps) {
-      cells.push_back(s.cell);
-      recharge.push_back(s.recharge);
-    }
-    const coarse::Route sim = coarse::simulate_route(e.map, cells, recharge);
-    EXPECT_TRUE(sim.feasible) << sim.reason;
-    EXPECT_NEAR(sim.time_s, re.time_s, 1e-6);
-    same_route += rl.steps == re.steps ? 1 : 0;
-    EXPECT_LE(st.moves_evaluated, static_cast<std::int64_t>(b.num_cells()) * 4);
   }
-  EXPECT_GT(feasible, 20);
-  std::printf("lazy exact: %d missions, %d feasible, %d with the eager route step for step\n",
-              total, feasible, same_route);
+  EXPECT_GT(compared, 1000);
+  std::printf(
+      "battery heuristic: %d (cell, battery) eager optima compared, %d cells above the "
+      "battery-free bound\n",
+      compared, above_free);
 }
 
 // Whole plans, lazy (route policy) against eager (--eager, same policy): the same bytes where
