@@ -368,55 +368,34 @@ std::vector<double> battery_time_to_destination_s(const MacroMap& map) {
   const int dest = map.index(map.destination());
   // The budget of one piece (step 2), with the solver's tolerance on both ends.
   RangeSearch search(map, 1.0 - map.min_battery() + 2.0 * kBatteryTol);
-  std::vector<int> targets{dest};
-  for (int i = 0; i < map.num_cells(); ++i)
-    if (i != dest && map.is_power_station(map.cell(i))) targets.push_back(i);
-  const auto rc = [&](int x) { return x == dest ? 0.0 : map.recharge_s(); };
-  // Pass 1: the station graph, as edges s → x (s a station in R(x)) stored at x.
-  struct Edge {
-    int from;
-    double time_s;
-  };
-  std::vector<std::vector<Edge>> into(n);
-  for (int x : targets) {
-    search.run(x, [&](int c, double dt) {
-      if (c != x && c != dest && map.is_power_station(map.cell(c)))
-        into[static_cast<std::size_t>(x)].push_back({c, dt + rc(x)});
-    });
-  }
-  // H over the station graph, backward from the destination (step 4).
-  std::vector<double> big_h(n, inf);
-  {
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-    big_h[static_cast<std::size_t>(dest)] = 0.0;
-    heap.push({0.0, dest});
-    while (!heap.empty()) {
-      const auto [hx, x] = heap.top();
-      heap.pop();
-      if (hx > big_h[static_cast<std::size_t>(x)]) continue;
-      for (const Edge& e : into[static_cast<std::size_t>(x)]) {
-        const double hs = hx + e.time_s;
-        if (hs < big_h[static_cast<std::size_t>(e.from)]) {
-          big_h[static_cast<std::size_t>(e.from)] = hs;
-          heap.push({hs, e.from});
-        }
-      }
-    }
-  }
-  into.clear();
-  into.shrink_to_fit();
-  // Pass 2: every cell's first piece (the searches again: storing all of R(x) would cost
-  // ~range² entries per station).
-  std::vector<double> h(n, inf);
-  for (int x : targets) {
-    const double hx = big_h[static_cast<std::size_t>(x)];
-    if (!std::isfinite(hx)) continue;
+  // Dijkstra over the station graph from the destination (step 4), generating a target's edges
+  // when it pops: its backward range search lists the stations s ∈ R(x) (edges s → x) and, since
+  // H(x) is final then, also gives every cell of R(x) its candidate dt + rc(x) + H(x) for h. So
+  // each reachable target costs one range search, and targets that cannot reach the
+  // destination none.
+  std::vector<double> big_h(n, inf), h(n, inf);
+  std::vector<std::uint8_t> done(n, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  big_h[static_cast<std::size_t>(dest)] = 0.0;
+  heap.push({0.0, dest});
+  while (!heap.empty()) {
+    const auto [hx, x] = heap.top();
+    heap.pop();
+    if (done[static_cast<std::size_t>(x)] != 0) continue;
+    done[static_cast<std::size_t>(x)] = 1;
+    const double rc = x == dest ? 0.0 : map.recharge_s();
     h[static_cast<std::size_t>(x)] = std::min(h[static_cast<std::size_t>(x)], hx);
     search.run(x, [&](int c, double dt) {
       if (c == x) return;
       auto& hc = h[static_cast<std::size_t>(c)];
-      hc = std::min(hc, dt + rc(x) + hx);
+      hc = std::min(hc, dt + rc + hx);
+      if (c == dest || !map.is_power_station(map.cell(c))) return;
+      auto& hs = big_h[static_cast<std::size_t>(c)];
+      if (dt + rc + hx < hs) {
+        hs = dt + rc + hx;
+        heap.push({hs, c});
+      }
     });
   }
   return h;

@@ -75,8 +75,9 @@ Route solve_exact_lazy(MacroMap& map, LazyMoves& moves, const std::vector<double
 /// hence, on a bounds map, the true optimum: an admissible heuristic for solve_exact_lazy. Unlike
 /// time_to_destination_s it counts the detours to power stations that the battery forces, which
 /// grow with the route's length. +inf where even the relaxation cannot reach the destination;
-/// 0 at the destination. No-fly cells get +inf. Cost: four searches of one battery's range per
-/// power station (no voxel map), O(stations · range² · log).
+/// 0 at the destination. No-fly cells get +inf. Cost: one search of a battery's range (two
+/// Dijkstras) per power station that can reach the destination (no voxel map), O(stations · range²
+/// · log).
 std::vector<double> battery_time_to_destination_s(const MacroMap& map);
 
 }  // namespace uavplan::coarse
