@@ -6,8 +6,14 @@
 // optimum T, both heuristics at the start (and their gap to T), the time to compute each, and
 // what the lazy search touches with each: moves evaluated and distinct cells they leave from.
 //
+// With --eager-max N it also builds, for sizes ≤ N, every cell's fine level (the eager map) and
+// checks that the lazy search on the TRUE costs (cells built on demand) finds the eager optimum's
+// time with either heuristic, printing both times and the cells each built.
+//
 // Usage: bench_lazy_heuristic [--sizes 20,50,100,200,500] [--seed 1] [--tx-dbm 23]
+//                             [--eager-max 0]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -17,9 +23,11 @@
 #include "coarse/lazy_exact.hpp"
 #include "coarse/mdp.hpp"
 #include "fine/free_space.hpp"
+#include "fine/voxel_map.hpp"
 #include "mission/mission_io.hpp"
 #include "planner/coarse_adapter.hpp"
 #include "planner/lazy_world.hpp"
+#include "planner/macro_costs.hpp"
 
 using namespace uavplan;
 
@@ -57,6 +65,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes{20, 50, 100, 200, 500};
+  int eager_max = 0;
   bench::ScaleSpec base;
   base.tx_power_dbm = 23.0;
   for (int i = 1; i < argc; ++i) {
@@ -72,6 +81,8 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--seed") {
       base.seed = std::stoull(next());
+    } else if (a == "--eager-max") {
+      eager_max = std::stoi(next());
     } else if (a == "--tx-dbm") {
       base.tx_power_dbm = std::stod(next());
     } else {
@@ -125,6 +136,36 @@ int main(int argc, char** argv) {
                 static_cast<long long>(rb.st.moves_evaluated), rb.cells,
                 rf.route.time_s == rb.route.time_s ? "" : "  (optima differ!)");
     std::fflush(stdout);
+    if (n > eager_max) continue;
+    // The true costs: the eager map, against the lazy search building cells on demand.
+    planner::FineWorld fw;
+    fw.grid = m.grid;
+    fw.maps = fine::build_all_voxel_maps(space, 2);
+    planner::compute_hub_fields(fw, m, 2);
+    const coarse::MacroMap eager = planner::derive_macro_map(fw, m);
+    const coarse::Route re = coarse::solve_exact(eager);
+    int failures = 0;
+    for (int which = 0; which < 2; ++which) {
+      planner::LazyFineWorld lw(m, space, false, 1 << 20);
+      planner::LazyMacroCosts lc(lw, m);
+      coarse::MacroMap b = lc.bounds_map(2);
+      const std::vector<double> h =
+          which == 0 ? coarse::time_to_destination_s(b) : coarse::battery_time_to_destination_s(b);
+      lc.resolve(b, m.start);
+      lc.resolve(b, m.destination);
+      const coarse::Route rl = coarse::solve_exact_lazy(b, lc, h, from);
+      const bool same =
+          rl.feasible == re.feasible &&
+          std::abs(rl.time_s - re.time_s) <= coarse::kLazyKeyResolutionS * (rl.moves() + 1);
+      failures += same ? 0 : 1;
+      std::printf(
+          "      eager check (%s h): eager optimum %.6f s, lazy %.6f s, %s route, %lld "
+          "cells built: %s\n",
+          which == 0 ? "battery-free" : "battery-aware", re.time_s, rl.time_s,
+          rl.steps == re.steps ? "same" : "another", static_cast<long long>(lw.stats().cells_built),
+          same ? "OK" : "MISMATCH");
+    }
+    if (failures > 0) return 1;
   }
   return 0;
 }
