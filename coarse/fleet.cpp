@@ -100,7 +100,8 @@ struct Layer {
 
 /// The time-expanded label search (module comment); horizon = last tick looked at.
 FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constraints,
-                 const std::vector<int>& full_from, int horizon) {
+                 const std::vector<int>& full_from, int horizon,
+                 const std::vector<AirConstraint>& air = {}) {
   const MacroMap& map = *m.map;
   const int S = m.states();
   const double floor_b = map.min_battery() - kBatteryTol;
@@ -118,6 +119,12 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
   auto may_hold = [&](int cell, int t) {
     return t < full(cell) && blocked.count(key(cell, t)) == 0;
   };
+  // Air constraints (fed back by the fine level): no air state at (cell, tick), no departure.
+  auto airborne_banned = [&](int cell, int t) {
+    for (const AirConstraint& a : air)
+      if (a.cell == cell && a.from_tick <= t && t < a.to_tick) return true;
+    return false;
+  };
   const int dest = map.index(map.destination());
   const bool dest_ever = full(dest) == kForever;
   const int start = map.index(map.start());
@@ -133,6 +140,7 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
   };
   auto relax = [&](int t, int s, double b, std::int64_t from) {
     if (t > horizon || b < floor_b) return;
+    if (s < m.n && !air.empty() && airborne_banned(s, t)) return;
     Layer& l = layer(t);
     if (b > l.battery[static_cast<std::size_t>(s)] + kBatteryTol) {
       l.battery[static_cast<std::size_t>(s)] = b;
@@ -185,6 +193,7 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
           const int p1 = std::min(p + 1, m.r);
           relax(t + 1, m.pad(cell, p1), p1 >= m.r ? 1.0 : b, self);
         }
+        if (!air.empty() && airborne_banned(cell, t)) continue;  // may not take off now
         relax(t + 1, cell, b - m.hover, self);
         const Cell c = map.cell(cell);
         for (Move mv : kAllMoves) {
@@ -298,7 +307,28 @@ struct Context {
     for (std::size_t i = 1; i < exact.steps.size(); ++i) bound += m.dmax;
     bound += static_cast<int>(exact.steps.size()) * (m.r + 1) + 1;
     ++low_level_calls;
-    return search(m, {}, {}, bound);
+    FleetPath f = search(m, {}, {}, bound);
+    const std::vector<AirConstraint>& air = air_of(a);
+    if (!f.feasible || air.empty()) return f;
+    // With air constraints it may have to wait: the horizon of plan() from this free duration.
+    ++low_level_calls;
+    FleetPath c = search(m, std::vector<PadConstraint>{}, std::vector<int>{},
+                         air_horizon(a, m.t0, f.arrival_tick - m.t0), air);
+    if (!c.feasible) c.reason = "no schedule around the air constraints the fine level fed back";
+    return c;
+  }
+
+  const std::vector<AirConstraint>& air_of(std::size_t a) const {
+    static const std::vector<AirConstraint> none;
+    return p.air.empty() ? none : p.air[a];
+  }
+
+  /// The horizon of a search whose constraints end by `latest`: latest plus the slack.
+  int air_horizon(std::size_t a, int latest, int free_ticks) const {
+    for (const AirConstraint& c : air_of(a)) latest = std::max(latest, c.to_tick);
+    const int r = models[a].r;
+    return latest +
+           (p.horizon_slack_ticks > 0 ? p.horizon_slack_ticks : 4 * free_ticks + 4 * r + 64);
   }
 
   FleetPath plan(std::size_t a, const std::vector<PadConstraint>& cons,
@@ -310,10 +340,8 @@ struct Context {
     for (int f : full_from)
       if (f != kForever) latest = std::max(latest, f);
     const int free_ticks = free_paths[a].arrival_tick - m.t0;
-    const int slack =
-        p.horizon_slack_ticks > 0 ? p.horizon_slack_ticks : 4 * free_ticks + 4 * m.r + 64;
     ++low_level_calls;
-    return search(m, cons, full_from, latest + slack);
+    return search(m, cons, full_from, air_horizon(a, latest, free_ticks), air_of(a));
   }
 };
 
@@ -385,6 +413,8 @@ void check_problem(const FleetProblem& p) {
   }
   if (static_cast<int>(p.pads.size()) != n)
     throw std::invalid_argument("coarse::solve_fleet: one pad count per cell expected");
+  if (!p.air.empty() && p.air.size() != p.agents.size())
+    throw std::invalid_argument("coarse::solve_fleet: air constraints: one list per UAV expected");
   for (const FleetAgent& a : p.agents) {
     for (Cell c : {a.map.start(), a.map.destination()}) {
       if (p.pads[static_cast<std::size_t>(a.map.index(c))] < 1)

@@ -40,6 +40,18 @@ struct FleetAgent {
 
 enum class FleetObjective { sum_of_arrivals, makespan };
 
+/// A forbidden stretch of air for one UAV, fed back by the fine level when two UAVs meet in the
+/// air there and no wait resolves it (docs/fleet.md): the UAV must not be airborne at `cell`
+/// during ticks [from_tick, to_tick) — no air state there at those ticks (arriving, hovering,
+/// or about to take its pad) and no departure from the cell (air or pad) at those ticks. Waiting
+/// on the cell's pad through the window is allowed (on a pad a UAV is not airborne).
+struct AirConstraint {
+  int cell{0};
+  int from_tick{0};
+  int to_tick{0};
+  friend bool operator==(const AirConstraint&, const AirConstraint&) = default;
+};
+
 /// The fleet's question.
 struct FleetProblem {
   std::vector<FleetAgent> agents;
@@ -51,6 +63,9 @@ struct FleetProblem {
   std::int64_t max_nodes{20000};  ///< CBS nodes before the prioritized fallback
   /// Ticks the low level looks ahead beyond the latest constraint (bounds its search).
   int horizon_slack_ticks{0};  ///< 0 = auto (4 × the UAV's free duration + recharges + 64)
+  /// Per UAV (empty, or one list per agent): air constraints every low-level search of that UAV
+  /// respects, at the root of CBS as in every node (its lower bound is then the constrained one).
+  std::vector<std::vector<AirConstraint>> air;
 };
 
 /// One stop of a UAV's schedule: the cell it reaches and what it does there.

@@ -104,6 +104,63 @@ TEST(CoarseFleet, MakespanObjectiveAndConstraints) {
   EXPECT_EQ(r.makespan_ticks, 11);
 }
 
+/// True when the path is airborne at `cell` at some tick of [from, to): arriving or hovering
+/// there, or leaving it, at such a tick (on its pad it is not airborne).
+bool airborne_at(const MacroMap& map, const FleetPath& f, int cell, int from, int to) {
+  for (std::size_t i = 0; i < f.stops.size(); ++i) {
+    const FleetStop& s = f.stops[i];
+    if (map.index(s.cell) != cell) continue;
+    for (int t = from; t < to; ++t) {
+      const bool on_pad =
+          s.hold_from >= 0 && s.hold_from <= t && t < s.hold_to && t != s.leave_tick;
+      const bool here =
+          (i > 0 && s.arrive_tick <= t && t <= s.leave_tick) || (i == 0 && t == s.leave_tick);
+      if (here && !on_pad) return true;
+    }
+  }
+  return false;
+}
+
+TEST(CoarseFleet, AirConstraintsDelayOrKeepTheUav) {
+  FleetProblem p = two_on_a_corridor();
+  const int c03 = 3, c04 = 4;
+  // Alone, A reaches (0,4) at tick 6 after its recharge on (0,3) during [3, 5).
+  p.air.assign(2, {});
+  p.air[0] = {{c04, 5, 7}};
+  const FleetPath a = plan_fleet_agent(p, 0, {});
+  ASSERT_TRUE(a.feasible) << a.reason;
+  // It stays a tick longer on the pad (free) and reaches (0,4) at 7: arrival 9, not 8.
+  EXPECT_EQ(a.arrival_tick, 9);
+  EXPECT_FALSE(airborne_at(p.agents[0].map, a, c04, 5, 7));
+  EXPECT_EQ(a.wait_ticks(2), 1);
+  // Its own cell's air from tick 2 to 4: it may not arrive over (0,3) at 3; it waits on the
+  // start pad and arrives at 4.
+  p.air[0] = {{c03, 2, 4}};
+  const FleetPath b = plan_fleet_agent(p, 0, {});
+  ASSERT_TRUE(b.feasible) << b.reason;
+  EXPECT_EQ(b.arrival_tick, 9);
+  EXPECT_FALSE(airborne_at(p.agents[0].map, b, c03, 2, 4));
+  // On its pad through the window [4, 5) it is not airborne: nothing changes.
+  p.air[0] = {{c03, 4, 5}};
+  EXPECT_EQ(plan_fleet_agent(p, 0, {}).arrival_tick, 8);
+  // CBS under them: the root already respects them (its lower bound is the constrained one).
+  p.air[0] = {{c04, 5, 7}};
+  const FleetResult r = solve_fleet(p);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(r.lower_bound_ticks[0], 9);
+  EXPECT_FALSE(airborne_at(p.agents[0].map, r.paths[0], c04, 5, 7));
+  EXPECT_FALSE(first_pad_conflict(p, r.paths).found);
+  // Waiting on a pad is free, so an air window never makes a UAV infeasible on its own: over
+  // its destination for [0, 1000) it lands at 1000.
+  p.air[0] = {{6, 0, 1000}};
+  const FleetResult late = solve_fleet(p);
+  ASSERT_TRUE(late.feasible) << late.reason;
+  EXPECT_EQ(late.paths[0].arrival_tick, 1000);
+  EXPECT_FALSE(airborne_at(p.agents[0].map, late.paths[0], 6, 0, 1000));
+  p.air.assign(1, {});
+  EXPECT_THROW((void)solve_fleet(p), std::invalid_argument);
+}
+
 TEST(CoarseFleet, AUavThatCannotFlyAloneIsNamed) {
   FleetProblem p = two_on_a_corridor();
   p.agents[1].map = make_map(2, 7, {1, 0}, {1, 6}, {}, 120.0);  // no station: 6 moves > 4
