@@ -28,7 +28,11 @@ struct FleetOptions {
   double tick_s{10.0};            ///< coarse time quantum of holds and waits
   std::int64_t max_nodes{20000};  ///< CBS nodes before the prioritized fallback
   coarse::FleetObjective objective{coarse::FleetObjective::sum_of_arrivals};
-  double max_wait_s{7200.0};  ///< longest ground wait the fine level tries at one pad
+  double max_wait_s{7200.0};  ///< longest ground wait (or hover) the fine level tries at one stop
+  /// Hover waits at the fine level when ground waits cannot schedule the fleet.
+  bool hover_waits{true};
+  /// Coarse re-solves under air constraints fed back from unresolved fine conflicts (0: none).
+  int max_feedback_rounds{4};
 };
 
 /// Counters of one fleet plan (bench, notes).
@@ -37,6 +41,8 @@ struct FleetStats {
   double coarse_sum_s{0.0};          ///< the coarse schedule's sum of arrivals (tick model)
   double coarse_lower_bound_s{0.0};  ///< the coarse single-UAV optima, summed (tick model)
   int fine_conflicts_resolved{0};    ///< pad or separation conflicts the waits removed
+  int hover_waits{0};                ///< hover waits the fine level added
+  int feedback_rounds{0};            ///< coarse re-solves under fed-back air constraints
   int coarse_replans{0};
 };
 
