@@ -243,8 +243,9 @@ SepConflict separation_conflict(const std::vector<Seg>& mine, std::size_t first,
 
 /// How one UAV's waits are searched next to the UAVs scheduled already.
 struct ScheduleRules {
-  double max_wait_s{7200.0};
-  bool hover{false};  ///< a leg that ground waits cannot clear may hover before a conflict
+  double max_wait_s{7200.0};  ///< longest ground wait at one pad stop
+  bool hover{false};          ///< a leg that ground waits cannot clear may hover before a conflict
+  double max_hover_s{600.0};  ///< longest hover at one waypoint (the battery bounds it too)
 };
 
 /// What one UAV's scheduling did or why it failed.
@@ -373,7 +374,7 @@ bool schedule_uav(const mission::Mission& m, std::size_t u, const std::vector<pl
       room[c] = lowest_battery(out.w, cand[c], b) - m.uav.min_battery;
     }
     bool cleared = false;
-    for (double w = step_s; w <= rules.max_wait_s && !cleared; w += step_s) {
+    for (double w = step_s; w <= rules.max_hover_s && !cleared; w += step_s) {
       bool any = false;
       for (std::size_t c = 0; c < cand.size() && !cleared; ++c) {
         const std::size_t j = cand[c];
@@ -394,8 +395,9 @@ bool schedule_uav(const mission::Mission& m, std::size_t u, const std::vector<pl
       if (!any) break;  // no waypoint of the leg can afford a longer hover
     }
     if (!cleared) {
-      res.why = ground_why + ", and no hover of the leg to " + geometry::to_string(cells[b]) +
-                " within its battery clears it";
+      res.why = ground_why + ", and no hover of at most " + fmt(rules.max_hover_s) +
+                " s at one waypoint of the leg to " + geometry::to_string(cells[b]) +
+                " clears it with the battery kept at min_battery or above";
       return false;
     }
   }
@@ -716,7 +718,7 @@ class FleetPlanning {
       return coarse_.paths[a].arrival_tick < coarse_.paths[b].arrival_tick;
     });
     FineSchedule fs;
-    const ScheduleRules rules{fo_.max_wait_s, hover};
+    const ScheduleRules rules{fo_.max_wait_s, hover, fo_.max_hover_s};
     for (std::size_t round = 0; round < k && !fs.ok; ++round) {
       fs.timed.clear();
       fs.ids.clear();

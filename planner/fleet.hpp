@@ -28,9 +28,10 @@ struct FleetOptions {
   double tick_s{10.0};            ///< coarse time quantum of holds and waits
   std::int64_t max_nodes{20000};  ///< CBS nodes before the prioritized fallback
   coarse::FleetObjective objective{coarse::FleetObjective::sum_of_arrivals};
-  double max_wait_s{7200.0};  ///< longest ground wait (or hover) the fine level tries at one stop
+  double max_wait_s{7200.0};  ///< longest ground wait the fine level tries at one pad
   /// Hover waits at the fine level when ground waits cannot schedule the fleet.
   bool hover_waits{true};
+  double max_hover_s{600.0};  ///< longest hover at one waypoint (the battery bounds it too)
   /// Coarse re-solves under air constraints fed back from unresolved fine conflicts (0: none).
   int max_feedback_rounds{4};
 };
