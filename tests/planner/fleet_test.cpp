@@ -14,6 +14,7 @@
 #include "mission/mission_io.hpp"
 #include "mission/uav_model.hpp"
 #include "plan/plan_io.hpp"
+#include "plan/verify.hpp"
 
 namespace uavplan::planner {
 namespace {
@@ -86,9 +87,12 @@ double least_separation_m(const mission::Mission& m, const plan::Plan& p) {
   for (const auto& f : p.fleet) {
     segs.emplace_back();
     for (std::size_t i = 0; i + 1 < f.trajectory.size(); ++i) {
-      const double t0 = leave(f.trajectory[i], m.uav.recharge_s), t1 = f.trajectory[i + 1].t_s;
-      if (t1 > t0)
-        segs.back().push_back({t0, t1, f.trajectory[i].position_m, f.trajectory[i + 1].position_m});
+      const plan::Waypoint& w = f.trajectory[i];
+      if (w.event == plan::WaypointEvent::wait) {  // hovering: airborne, standing still
+        segs.back().push_back({w.t_s, w.t_s + w.wait_s, w.position_m, w.position_m});
+      }
+      const double t0 = leave(w, m.uav.recharge_s), t1 = f.trajectory[i + 1].t_s;
+      if (t1 > t0) segs.back().push_back({t0, t1, w.position_m, f.trajectory[i + 1].position_m});
     }
   }
   double least = std::numeric_limits<double>::infinity();
@@ -99,7 +103,11 @@ double least_separation_m(const mission::Mission& m, const plan::Plan& p) {
           const double lo = std::max(x.t0, y.t0), hi = std::min(x.t1, y.t1);
           if (lo > hi) continue;
           // d(t) = p + q t on [lo, hi]; |d|² is least at t* = −p·q / q·q (clamped).
-          const Eigen::Vector3d vx = (x.b - x.a) / (x.t1 - x.t0), vy = (y.b - y.a) / (y.t1 - y.t0);
+          auto vel = [](const S& z) {
+            return z.t1 > z.t0 ? Eigen::Vector3d((z.b - z.a) / (z.t1 - z.t0))
+                               : Eigen::Vector3d::Zero();
+          };
+          const Eigen::Vector3d vx = vel(x), vy = vel(y);
           const Eigen::Vector3d p0 = (x.a + vx * (lo - x.t0)) - (y.a + vy * (lo - y.t0));
           const Eigen::Vector3d q = vx - vy;
           double t = q.squaredNorm() > 0 ? -p0.dot(q) / q.squaredNorm() : 0.0;
@@ -118,6 +126,10 @@ void expect_battery_column(const mission::Mission& m, const plan::Plan& p) {
     for (std::size_t i = 1; i < f.trajectory.size(); ++i) {
       const auto& w0 = f.trajectory[i - 1];
       if (w0.event == plan::WaypointEvent::recharge) b = 1.0;
+      if (w0.event == plan::WaypointEvent::wait) {
+        b -= mission::hover_energy(m.uav, w0.wait_s);
+        EXPECT_GE(b, m.uav.min_battery - 1e-9) << f.id << " after hovering at " << i - 1;
+      }
       b -= mission::segment_energy(m.uav, w0.position_m, f.trajectory[i].position_m);
       EXPECT_NEAR(f.trajectory[i].battery, b, 1e-9) << f.id << " waypoint " << i;
       EXPECT_GE(f.trajectory[i].battery, m.uav.min_battery - 1e-9);
@@ -183,6 +195,126 @@ TEST(FleetPlanner, InfeasibleUavIsNamed) {
   const FleetPlannerResult r = plan_fleet(m, exact_options(m));
   ASSERT_FALSE(r.plan.feasible) << plan::plan_to_json(r.plan);
   EXPECT_EQ(r.plan.reason.rfind("UAV \"far\": ", 0), 0u) << r.plan.reason;
+}
+
+// 3 × 4 macro cells of 400 m, no stations but the endpoints: "a" flies east along row 1 from
+// [1, 1] to [1, 3], "b" south along column 2 from [0, 2] to [2, 2]; both leave at 50 s and reach
+// the middle of [1, 2] together. A ground wait of ~5 s would separate them; `max_wait_s` of 4 s
+// forbids it, so the fine level must resolve the crossing in the air (or feed it back).
+std::string crossing(double endurance_s) {
+  return R"({ "name": "crossing", "seed": 2,
+  "grid": { "rows": 3, "cols": 4, "cell_m": 400,
+            "fine": { "rows": 4, "cols": 4, "altitudes_m": [30, 60] } },
+  "uav": { "speed_mps": 10, "endurance_s": )" +
+         std::to_string(endurance_s) + R"(, "climb_s_per_m": 0.05, "recharge_s": 60,
+           "separation_m": 30 },
+  "fleet": [ { "id": "a", "start": [1, 1], "destination": [1, 3], "depart_s": 50 },
+             { "id": "b", "start": [0, 2], "destination": [2, 2], "depart_s": 50 } ],
+  "fine": { "method": "exact" } })";
+}
+
+std::size_t hovers(const plan::Plan& p) {
+  std::size_t n = 0;
+  for (const auto& f : p.fleet)
+    for (const auto& w : f.trajectory) n += w.event == plan::WaypointEvent::wait ? 1 : 0;
+  return n;
+}
+
+void expect_verified(const mission::Mission& m, const plan::Plan& p) {
+  const plan::VerifyReport v = plan::verify_plan(m, p);
+  EXPECT_TRUE(v.ok()) << plan::format_report(v);
+  expect_pads_respected(m, p);
+  EXPECT_GE(least_separation_m(m, p), m.uav.separation_m - 1e-6);
+  expect_battery_column(m, p);
+}
+
+TEST(FleetPlanner, CrossingSeparatedByGroundWaitsByDefault) {
+  const mission::Mission m = mission::parse_mission(crossing(1000), "x.json");
+  const FleetPlannerResult r = plan_fleet(m, exact_options(m));
+  ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+  expect_verified(m, r.plan);
+  EXPECT_EQ(hovers(r.plan), 0u);  // ground waits are the first choice
+  EXPECT_GT(r.plan.fleet_summary.wait_s, 4.0);
+  EXPECT_EQ(r.stats.feedback_rounds, 0);
+}
+
+TEST(FleetPlanner, CrossingResolvedByAHoverWhenGroundWaitsCannot) {
+  const mission::Mission m = mission::parse_mission(crossing(1000), "x.json");
+  FleetOptions fo;
+  fo.max_wait_s = 4.0;
+  const FleetPlannerResult r = plan_fleet(m, exact_options(m), fo);
+  ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+  expect_verified(m, r.plan);
+  EXPECT_EQ(hovers(r.plan), 1u);
+  EXPECT_EQ(r.stats.hover_waits, 1);
+  EXPECT_EQ(r.stats.feedback_rounds, 0);
+  // The hover is in the air before the crossing, and its energy is in the battery column and
+  // in the member's summary.
+  for (const auto& f : r.plan.fleet) {
+    double hover = 0.0, segments = 0.0;
+    for (std::size_t i = 0; i < f.trajectory.size(); ++i) {
+      const auto& w = f.trajectory[i];
+      if (i > 0)
+        segments += mission::segment_energy(m.uav, f.trajectory[i - 1].position_m, w.position_m);
+      if (w.event != plan::WaypointEvent::wait) continue;
+      EXPECT_GT(w.position_m.z(), 0.0);
+      EXPECT_GT(w.wait_s, 0.0);
+      EXPECT_LE(w.wait_s, fo.max_hover_s);
+      hover += mission::hover_energy(m.uav, w.wait_s);
+    }
+    EXPECT_NEAR(f.summary.energy, segments + hover, 1e-9) << f.id;
+  }
+  bool noted = false;
+  for (const auto& n : r.plan.notes) noted = noted || n.find("hover wait") != std::string::npos;
+  EXPECT_TRUE(noted);
+  // No ground wait beyond 4 s anywhere.
+  for (const auto& f : r.plan.fleet)
+    for (const auto& w : f.trajectory)
+      if (w.event == plan::WaypointEvent::takeoff) {
+        EXPECT_LE(w.wait_s, 4.0);
+      }
+}
+
+TEST(FleetPlanner, CrossingResolvedOnlyByTheCoarseFeedback) {
+  // No hovers at the fine level: the conflict goes back to the coarse level as an air
+  // constraint on one of the two UAVs, whose coarse schedule then waits before the crossing.
+  const mission::Mission m = mission::parse_mission(crossing(1000), "x.json");
+  FleetOptions fo;
+  fo.max_wait_s = 4.0;
+  fo.hover_waits = false;
+  const FleetPlannerResult r = plan_fleet(m, exact_options(m), fo);
+  ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+  expect_verified(m, r.plan);
+  EXPECT_GE(r.stats.feedback_rounds, 1);
+  bool noted = false;
+  for (const auto& n : r.plan.notes) noted = noted || n.find("fine → coarse") != std::string::npos;
+  EXPECT_TRUE(noted);
+  // Without the feedback the same fleet is infeasible, and the reason names the UAV.
+  fo.max_feedback_rounds = 0;
+  const FleetPlannerResult none = plan_fleet(m, exact_options(m), fo);
+  ASSERT_FALSE(none.plan.feasible);
+  EXPECT_TRUE(none.plan.reason.rfind("UAV \"a\": ", 0) == 0 ||
+              none.plan.reason.rfind("UAV \"b\": ", 0) == 0)
+      << none.plan.reason;
+}
+
+TEST(FleetPlanner, HeadOnInAOneCellCorridorStaysInfeasible) {
+  // 1 × 4 cells: "east" lands on the pad "west" leaves and the other way round, so neither can
+  // wait for the other to arrive; in the corridor they meet head on whatever the timing, hovers
+  // do not help and no coarse re-solve routes around it. The reason names the UAV.
+  const std::string text = R"({ "name": "head-on", "seed": 2,
+  "grid": { "rows": 1, "cols": 4, "cell_m": 400,
+            "fine": { "rows": 4, "cols": 4, "altitudes_m": [30, 60] } },
+  "uav": { "speed_mps": 10, "endurance_s": 1000, "climb_s_per_m": 0.05, "recharge_s": 60 },
+  "fleet": [ { "id": "east", "start": [0, 0], "destination": [0, 3] },
+             { "id": "west", "start": [0, 3], "destination": [0, 0] } ],
+  "fine": { "method": "exact" } })";
+  const mission::Mission m = mission::parse_mission(text, "h.json");
+  const FleetPlannerResult r = plan_fleet(m, exact_options(m));
+  ASSERT_FALSE(r.plan.feasible) << plan::plan_to_json(r.plan);
+  EXPECT_EQ(r.plan.reason.rfind("UAV \"east\": ", 0), 0u) << r.plan.reason;
+  EXPECT_NE(r.plan.reason.find("re-solved"), std::string::npos) << r.plan.reason;
+  EXPECT_EQ(r.stats.feedback_rounds, FleetOptions{}.max_feedback_rounds);
 }
 
 TEST(FleetPlanner, MisuseThrows) {
