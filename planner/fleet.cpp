@@ -487,13 +487,18 @@ class FleetPlanning {
       fill_members_coarse();
       if (opt_.coarse_only) return finish_coarse_only();
       // Fine: refine every UAV's route; a failure feeds back to its coarse map.
-      bool again = false;
+      bool again = false, dead_branch = false;
       for (std::size_t i = 0; i < k && !again; ++i) {
         const RouteCells route = route_of(coarse_.paths[i]);
         std::string why;
         std::optional<Stitched> st = refine_route(i, route, why);
         if (!st) {
           if (attempt >= opt_.max_replans || why.empty()) {
+            // Under fed-back constraints a route that does not refine only ends that branch.
+            if (first_failure) {
+              dead_branch = true;
+              break;
+            }
             return fail(i, why.empty() ? "its route does not refine" : why);
           }
           again = true;
@@ -501,6 +506,10 @@ class FleetPlanning {
         }
         if (st->first_violation_route_index >= 0) {
           if (attempt >= opt_.max_replans) {
+            if (first_failure) {
+              dead_branch = true;
+              break;
+            }
             return fail(i, "the refined trajectory empties the battery after " +
                                std::to_string(attempt) + " re-plan(s)");
           }
@@ -513,6 +522,10 @@ class FleetPlanning {
         }
         stitched_.resize(k);
         stitched_[i] = std::move(*st);
+      }
+      if (dead_branch) {
+        if (next_branch()) continue;
+        return fail_fine();
       }
       if (again) {
         ++attempt;

@@ -9,9 +9,15 @@
 //  4. waits: UAV by UAV (in the coarse schedule's order of arrival), the least ground waits on
 //     the pad before each take-off and after each recharge such that no pad holds more UAVs than
 //     it has and every two airborne UAVs keep uav.separation_m (closest approach of two straight
-//     segments in time, exact). Waiting on a pad is free, so the battery of every waypoint stays
-//     what the single-UAV accounting gives. Not proven optimal at this level: the plan's notes
-//     say what is guaranteed.
+//     segments in time, exact). Waiting on a pad is free, so with ground waits only the battery
+//     of every waypoint stays what the single-UAV accounting gives;
+//  5. only when ground waits cannot schedule the fleet: the same with, per leg that ground waits
+//     cannot clear, the least hover (a `wait` waypoint in the air, mission::hover_energy) at one
+//     waypoint of the leg, the battery re-checked against min_battery;
+//  6. a conflict neither resolves goes back to the coarse level as an air constraint
+//     (coarse::AirConstraint) on one of the two UAVs — both branches, breadth first, at most
+//     FleetOptions::max_feedback_rounds coarse re-solves — and stages 3–5 run again.
+// Not proven optimal at the fine level: the plan's notes say what is guaranteed.
 // Units: seconds, metres, full batteries.
 #pragma once
 
