@@ -474,6 +474,7 @@ class FleetPlanning {
       cp.air = air_;
       coarse_ = coarse::solve_fleet(cp);
       res_.stats.coarse = coarse_.stats;
+      if (air_.empty()) free_lower_bound_ticks_ = coarse_.lower_bound_ticks;
       if (!coarse_.feasible && first_failure) {
         if (next_branch()) continue;
         return fail_fine();
@@ -649,7 +650,8 @@ class FleetPlanning {
   void coarse_notes() {
     const auto& st = coarse_.stats;
     double lb = 0.0;
-    for (int t : coarse_.lower_bound_ticks) lb += t * fo_.tick_s;
+    // The unconstrained optima (under fed-back air constraints the coarse root's are larger).
+    for (int t : free_lower_bound_ticks_) lb += t * fo_.tick_s;
     res_.stats.coarse_lower_bound_s = lb;
     res_.stats.coarse_sum_s = coarse_.sum_ticks * fo_.tick_s;
     std::ostringstream o;
@@ -945,6 +947,7 @@ class FleetPlanning {
   std::vector<Stitched> stitched_;
   /// Air constraints fed back by the fine level (per UAV; empty before any feedback).
   std::vector<std::vector<coarse::AirConstraint>> air_;
+  std::vector<int> free_lower_bound_ticks_;  ///< the coarse single-UAV optima without air_
 };
 
 }  // namespace
