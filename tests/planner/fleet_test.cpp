@@ -201,13 +201,14 @@ TEST(FleetPlanner, InfeasibleUavIsNamed) {
 // [1, 1] to [1, 3], "b" south along column 2 from [0, 2] to [2, 2]; both leave at 50 s and reach
 // the middle of [1, 2] together. A ground wait of ~5 s would separate them; `max_wait_s` of 4 s
 // forbids it, so the fine level must resolve the crossing in the air (or feed it back).
-std::string crossing(double endurance_s) {
+std::string crossing(double endurance_s, const std::string& uav_extra = "") {
   return R"({ "name": "crossing", "seed": 2,
   "grid": { "rows": 3, "cols": 4, "cell_m": 400,
             "fine": { "rows": 4, "cols": 4, "altitudes_m": [30, 60] } },
   "uav": { "speed_mps": 10, "endurance_s": )" +
          std::to_string(endurance_s) + R"(, "climb_s_per_m": 0.05, "recharge_s": 60,
-           "separation_m": 30 },
+           "separation_m": 30 )" +
+         uav_extra + R"( },
   "fleet": [ { "id": "a", "start": [1, 1], "destination": [1, 3], "depart_s": 50 },
              { "id": "b", "start": [0, 2], "destination": [2, 2], "depart_s": 50 } ],
   "fine": { "method": "exact" } })";
@@ -238,8 +239,9 @@ TEST(FleetPlanner, CrossingSeparatedByGroundWaitsByDefault) {
   EXPECT_EQ(r.stats.feedback_rounds, 0);
 }
 
-TEST(FleetPlanner, CrossingResolvedByAHoverWhenGroundWaitsCannot) {
-  const mission::Mission m = mission::parse_mission(crossing(1000), "x.json");
+void expect_hover_resolves(const std::string& uav_extra) {
+  SCOPED_TRACE(uav_extra);
+  const mission::Mission m = mission::parse_mission(crossing(1000, uav_extra), "x.json");
   FleetOptions fo;
   fo.max_wait_s = 4.0;
   const FleetPlannerResult r = plan_fleet(m, exact_options(m), fo);
@@ -273,6 +275,12 @@ TEST(FleetPlanner, CrossingResolvedByAHoverWhenGroundWaitsCannot) {
       if (w.event == plan::WaypointEvent::takeoff) {
         EXPECT_LE(w.wait_s, 4.0);
       }
+}
+
+TEST(FleetPlanner, CrossingResolvedByAHoverWhenGroundWaitsCannot) {
+  expect_hover_resolves("");
+  // The rotary-wing model: the hover costs P(0)·t (mission::hover_energy), not t / endurance_s.
+  expect_hover_resolves(R"(, "energy_model": "rotary-wing")");
 }
 
 TEST(FleetPlanner, CrossingResolvedOnlyByTheCoarseFeedback) {
