@@ -1,10 +1,12 @@
 include(GoogleTest)
 
-# uavplan_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
+# uavplan_add_test(NAME SOURCES ... LIBS ... [LABELS ...] [FILTER gtest-filter])
 # One GoogleTest executable; every TEST becomes its own ctest entry. Label `slow` marks
-# statistical studies that the sanitizer job skips (ctest -LE slow).
+# statistical studies that the sanitizer job skips (ctest -LE slow). FILTER registers only the
+# tests it matches (--gtest_filter syntax): the others are registered by a second
+# gtest_discover_tests with their own labels (tests/coarse/CMakeLists.txt).
 function(uavplan_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "FILTER" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock uavplan::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -13,6 +15,9 @@ function(uavplan_add_test name)
   set(props "")
   if(T_LABELS)
     set(props PROPERTIES LABELS "${T_LABELS}")
+  endif()
+  if(T_FILTER)
+    list(APPEND props TEST_FILTER "${T_FILTER}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${props})
 endfunction()

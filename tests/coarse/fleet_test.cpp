@@ -321,12 +321,11 @@ TEST(CoarseFleet, CorridorWithOneStationAgainstBruteForce) {
   EXPECT_EQ(brute_force(p), 22);
 }
 
-#ifdef UAVPLAN_FLEET_THREE_UAVS
+// Registered apart with the slow label (tests/coarse/CMakeLists.txt).
 TEST(CoarseFleet, CbsMatchesBruteForceOnThreeUavsOf20x20) {
   const int with_conflicts = compare_with_brute_force(3, 4, 7);
   EXPECT_GE(with_conflicts, 1) << "the instances must make UAVs compete for pads";
 }
-#endif
 
 }  // namespace
 }  // namespace uavplan::coarse

@@ -15,18 +15,27 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
+/// closest_approach(p, q) exists and is distance_m at t_s (each within tol); a failure prints
+/// what it gave.
+::testing::AssertionResult ApproachIs(const Motion& p, const Motion& q, double distance_m,
+                                      double t_s, double tol = 1e-12) {
+  const auto a = closest_approach(p, q);
+  if (!a) return ::testing::AssertionFailure() << "no closest approach";
+  if (std::abs(a->distance_m - distance_m) > tol || std::abs(a->t_s - t_s) > tol) {
+    return ::testing::AssertionFailure()
+           << "closest approach " << a->distance_m << " m at " << a->t_s << " s, want "
+           << distance_m << " m at " << t_s << " s (±" << tol << ")";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(FleetClosestApproach, CrossingSegmentsMeetAtTheirMiddle) {
   // p = (10t, 0, 50), q = (50, −50 + 10t, 60): Δ = (10t − 50, 50 − 10t, −10),
   // |Δ|² = 2·(10t − 50)² + 100, least at t = 5: 10 m.
   const Motion p{{0, 0, 50}, {100, 0, 50}, 0, 10};
   const Motion q{{50, -50, 60}, {50, 50, 60}, 0, 10};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_NEAR(a->distance_m, 10.0, 1e-12);
-  EXPECT_NEAR(a->t_s, 5.0, 1e-12);
-  const auto b = closest_approach(q, p);  // symmetric
-  ASSERT_TRUE(b);
-  EXPECT_NEAR(b->distance_m, 10.0, 1e-12);
+  EXPECT_TRUE(ApproachIs(p, q, 10.0, 5.0));
+  EXPECT_TRUE(ApproachIs(q, p, 10.0, 5.0));  // symmetric
 }
 
 TEST(FleetClosestApproach, CrossingTwoSecondsLater) {
@@ -34,39 +43,27 @@ TEST(FleetClosestApproach, CrossingTwoSecondsLater) {
   // d|Δ|²/dt = 20(10t − 50) − 20(70 − 10t) = 0 at t = 6: Δ = (10, 10, −10), √300 m.
   const Motion p{{0, 0, 50}, {100, 0, 50}, 0, 10};
   const Motion q{{50, -50, 60}, {50, 50, 60}, 2, 12};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_NEAR(a->distance_m, std::sqrt(300.0), 1e-12);
-  EXPECT_NEAR(a->t_s, 6.0, 1e-12);
+  EXPECT_TRUE(ApproachIs(p, q, std::sqrt(300.0), 6.0));
 }
 
 TEST(FleetClosestApproach, ParallelSameVelocityKeepsItsDistance) {
   const Motion p{{0, 0, 40}, {100, 0, 40}, 0, 10};
   const Motion q{{0, 20, 40}, {100, 20, 40}, 0, 10};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_DOUBLE_EQ(a->distance_m, 20.0);
-  EXPECT_DOUBLE_EQ(a->t_s, 0.0);  // no relative motion: the first instant
+  EXPECT_TRUE(ApproachIs(p, q, 20.0, 0.0));  // no relative motion: the first instant
 }
 
 TEST(FleetClosestApproach, HeadOnThirtyMetresApartInHeight) {
   // Opposite directions on the same line, 30 m apart vertically: they pass at t = 5.
   const Motion p{{0, 0, 40}, {100, 0, 40}, 0, 10};
   const Motion q{{100, 0, 70}, {0, 0, 70}, 0, 10};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_NEAR(a->distance_m, 30.0, 1e-12);
-  EXPECT_NEAR(a->t_s, 5.0, 1e-12);
+  EXPECT_TRUE(ApproachIs(p, q, 30.0, 5.0));
 }
 
 TEST(FleetClosestApproach, TouchingIntervalsGiveTheSharedInstant) {
   // p ends at (100, 0, 40) at t = 10; q starts at (100, 10, 40) at t = 10: 10 m at t = 10.
   const Motion p{{0, 0, 40}, {100, 0, 40}, 0, 10};
   const Motion q{{100, 10, 40}, {100, 110, 40}, 10, 20};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_DOUBLE_EQ(a->distance_m, 10.0);
-  EXPECT_DOUBLE_EQ(a->t_s, 10.0);
+  EXPECT_TRUE(ApproachIs(p, q, 10.0, 10.0));
 }
 
 TEST(FleetClosestApproach, DisjointIntervalsHaveNone) {
@@ -80,10 +77,7 @@ TEST(FleetClosestApproach, VertexOutsideTheCommonIntervalIsClamped) {
   // (the unconstrained vertex would be at t = 20).
   const Motion p{{0, 0, 0}, {100, 0, 0}, 0, 10};
   const Motion q{{200, 0, 0}, {200, 0, 0}, 0, 30};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_DOUBLE_EQ(a->distance_m, 100.0);
-  EXPECT_DOUBLE_EQ(a->t_s, 10.0);
+  EXPECT_TRUE(ApproachIs(p, q, 100.0, 10.0));
 }
 
 TEST(FleetClosestApproach, FindsTheNearMissThatSamplingAtOneSecondMisses) {
@@ -93,10 +87,7 @@ TEST(FleetClosestApproach, FindsTheNearMissThatSamplingAtOneSecondMisses) {
   // of a 30 m separation sees no violation.
   const Motion p{{-1000, 0, 50}, {1000, 0, 50}, 0, 20};
   const Motion q{{0, -1000, 50}, {0, 1000, 50}, 0.3, 20.3};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_NEAR(a->distance_m, std::sqrt(450.0), 1e-9);
-  EXPECT_NEAR(a->t_s, 10.15, 1e-12);
+  EXPECT_TRUE(ApproachIs(p, q, std::sqrt(450.0), 10.15, 1e-9));
   EXPECT_NEAR((p.at(10) - q.at(10)).norm(), 30.0, 1e-9);
   EXPECT_GT((p.at(11) - q.at(11)).norm(), 100.0);
 }
@@ -105,10 +96,7 @@ TEST(FleetClosestApproach, AJumpStandsAtBothEnds) {
   // A zero-duration motion with distinct ends (a time error) is taken at both ends.
   const Motion p{{0, 0, 40}, {100, 0, 40}, 5, 5};
   const Motion q{{100, 5, 40}, {100, 5, 40}, 0, 10};
-  const auto a = closest_approach(p, q);
-  ASSERT_TRUE(a);
-  EXPECT_DOUBLE_EQ(a->distance_m, 5.0);
-  EXPECT_DOUBLE_EQ(a->t_s, 5.0);
+  EXPECT_TRUE(ApproachIs(p, q, 5.0, 5.0));
 }
 
 TEST(FleetAirborne, TakeOffAndLandingAreClippedAtTheGround) {

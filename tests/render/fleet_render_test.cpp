@@ -1,59 +1,24 @@
 // Tests of the fleet images: the 3D view with one colour per UAV, the pad timeline (Gantt chart)
 // and the battery of every UAV. The PNGs stay in the build tree (tests-render-tmp/fleet/) to be
 // looked at.
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "render/render.hpp"
+#include "tests/render/png_reader.hpp"
 
 namespace uavplan::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A decoded PNG (owns the cairo surface).
-class Image {
- public:
-  explicit Image(const fs::path& p) : s_(cairo_image_surface_create_from_png(p.c_str())) {}
-  ~Image() { cairo_surface_destroy(s_); }
-  Image(const Image&) = delete;
-  Image& operator=(const Image&) = delete;
-  bool ok() const { return cairo_surface_status(s_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(s_); }
-  int height() const { return cairo_image_surface_get_height(s_); }
-  Rgb8 at(int x, int y) const {
-    const unsigned char* d = cairo_image_surface_get_data(s_);
-    std::uint32_t w = 0;
-    std::memcpy(&w, d + static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s_) + 4 * x,
-                4);
-    return {static_cast<std::uint8_t>(w >> 16), static_cast<std::uint8_t>(w >> 8),
-            static_cast<std::uint8_t>(w)};
-  }
-  /// Pixels within tol (per channel) of c, in the rows [y0, y1) (all rows by default).
-  int count(Rgb8 c, int tol, int y0 = 0, int y1 = -1) const {
-    int n = 0;
-    for (int y = y0; y < (y1 < 0 ? height() : y1); ++y) {
-      for (int x = 0; x < width(); ++x) {
-        const Rgb8 a = at(x, y);
-        n += std::abs(a.r - c.r) <= tol && std::abs(a.g - c.g) <= tol && std::abs(a.b - c.b) <= tol
-                 ? 1
-                 : 0;
-      }
-    }
-    return n;
-  }
-
- private:
-  cairo_surface_t* s_;
-};
+using test::Png;
 
 fs::path out_dir() {
   const fs::path d = fs::path(UAVPLAN_BINARY_DIR) / "tests-render-tmp" / "fleet";
@@ -115,28 +80,25 @@ TEST(FleetRender, TopViewDrawsEveryUavInItsColour) {
   o.vertical_exaggeration = 2.0;
   const fs::path f = out_dir() / "fleet_top.png";
   render_fleet_3d(m, tracks, o, f);
-  const Image img(f);
+  const Png img(f);
   ASSERT_TRUE(img.ok());
   const Camera cam = mission_camera(m, o);
   const auto at = [&](Eigen::Vector3d q) {
     const auto p = cam.project(q);
     return img.at(static_cast<int>(p->x()), static_cast<int>(p->y()));
   };
-  const auto near = [](Rgb8 a, Rgb8 b, int tol) {
-    return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-  };
-  EXPECT_TRUE(near(at({150, 100, 20}), tab10_8(0), 12));  // on u1's leg (50,50)→(250,150)
-  EXPECT_TRUE(near(at({200, 250, 10}), tab10_8(1), 12));  // on u2's leg (50,250)→(350,250)
+  EXPECT_TRUE(Png::near(at({150, 100, 20}), tab10_8(0), 12));  // on u1's leg (50,50)→(250,150)
+  EXPECT_TRUE(Png::near(at({200, 250, 10}), tab10_8(1), 12));  // on u2's leg (50,250)→(350,250)
   const Palette pal;
   // Both UAVs' start cells are drawn as starts, their destinations as destinations.
-  EXPECT_TRUE(near(at({20, 380, 0}), pal.start, 2));        // u2's start (3, 0)
-  EXPECT_TRUE(near(at({380, 20, 0}), pal.destination, 2));  // u2's destination (0, 3)
-  EXPECT_TRUE(near(at({20, 20, 0}), pal.start, 2));
-  EXPECT_TRUE(near(at({380, 380, 0}), pal.destination, 2));
+  EXPECT_TRUE(Png::near(at({20, 380, 0}), pal.start, 2));        // u2's start (3, 0)
+  EXPECT_TRUE(Png::near(at({380, 20, 0}), pal.destination, 2));  // u2's destination (0, 3)
+  EXPECT_TRUE(Png::near(at({20, 20, 0}), pal.start, 2));
+  EXPECT_TRUE(Png::near(at({380, 380, 0}), pal.destination, 2));
   // The overview renders too.
   o.view = View::overview;
   render_fleet_3d(m, tracks, o, out_dir() / "fleet_overview.png");
-  EXPECT_TRUE(Image(out_dir() / "fleet_overview.png").ok());
+  EXPECT_TRUE(Png(out_dir() / "fleet_overview.png").ok());
 }
 
 PadTimeline three_holds() {
@@ -156,7 +118,7 @@ TEST(FleetRender, PadTimelineBarsAndHatching) {
   const fs::path f = out_dir() / "pad_timeline.png";
   const PadTimeline t = three_holds();
   render_pad_timeline(t, o, f);
-  const Image img(f);
+  const Png img(f);
   ASSERT_TRUE(img.ok());
   EXPECT_EQ(img.width(), 800);
   for (int u = 0; u < 3; ++u) EXPECT_GT(img.count(over_white(tab10_8(u)), 3), 500) << u;
@@ -164,7 +126,7 @@ TEST(FleetRender, PadTimelineBarsAndHatching) {
   PadTimeline plain = t;
   plain.bars[1].waits.clear();
   render_pad_timeline(plain, o, out_dir() / "pad_timeline_plain.png");
-  const Image flat(out_dir() / "pad_timeline_plain.png");
+  const Png flat(out_dir() / "pad_timeline_plain.png");
   EXPECT_LT(img.count(over_white(tab10_8(1)), 3), flat.count(over_white(tab10_8(1)), 3) - 100);
 }
 
@@ -193,7 +155,7 @@ TEST(FleetRender, BatteryOfEveryUav) {
   o.height_px = 600;
   const fs::path f = out_dir() / "battery_fleet.png";
   render_fleet_battery(s, 0.1, o, f);
-  const Image img(f);
+  const Png img(f);
   ASSERT_TRUE(img.ok());
   for (int u = 0; u < 3; ++u) EXPECT_GT(img.count(tab10_8(u), 15), 150) << u;
   EXPECT_THROW(render_fleet_battery({}, 0.0, o, out_dir() / "bad2.png"), std::invalid_argument);

@@ -2,7 +2,6 @@
 // camera (or the figure layout) says things must be. Small images so that the suite is quick.
 #include "render/render.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 #include <unistd.h>
@@ -15,48 +14,14 @@
 #include <string>
 
 #include "render/detail/scene.hpp"
+#include "tests/render/png_reader.hpp"
 
 namespace uavplan::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A decoded PNG (owns the cairo surface).
-class Png {
- public:
-  explicit Png(const fs::path& p) : s_(cairo_image_surface_create_from_png(p.c_str())) {}
-  ~Png() { cairo_surface_destroy(s_); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  bool ok() const { return cairo_surface_status(s_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(s_); }
-  int height() const { return cairo_image_surface_get_height(s_); }
-  Rgb8 at(int x, int y) const {
-    const unsigned char* d = cairo_image_surface_get_data(s_);
-    const int stride = cairo_image_surface_get_stride(s_);
-    std::uint32_t w = 0;
-    std::memcpy(&w, d + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
-    return {static_cast<std::uint8_t>(w >> 16), static_cast<std::uint8_t>(w >> 8),
-            static_cast<std::uint8_t>(w)};
-  }
-  Rgb8 at(const Eigen::Vector2d& p) const {
-    return at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
-  }
-  /// Pixels within tol (per channel) of c.
-  int count(Rgb8 c, int tol) const {
-    int n = 0;
-    for (int y = 0; y < height(); ++y) {
-      for (int x = 0; x < width(); ++x) n += near(at(x, y), c, tol) ? 1 : 0;
-    }
-    return n;
-  }
-  static bool near(Rgb8 a, Rgb8 b, int tol) {
-    return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-  }
-
- private:
-  cairo_surface_t* s_;
-};
+using test::Png;
 
 ::testing::AssertionResult ColorNear(Rgb8 got, Rgb8 want, int tol) {
   if (Png::near(got, want, tol)) return ::testing::AssertionSuccess();
