@@ -1,5 +1,6 @@
 #include "planner/replan_state.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <ios>
@@ -364,6 +365,23 @@ WarmStart checked_warm_start(ReplanState state, const mission::Mission& m, const
     throw mission::InputError(source.string(), "",
                               "expected the state saved with this plan, but it was saved with "
                               "another plan of the mission (another seed, method or run)");
+  }
+  // The fingerprint names the grid too, but the voxel maps carry their own copy: a file edited
+  // (or damaged) past its fingerprint must not hand the re-plan maps of another shape, nor a
+  // warm start without a usable battery quantum.
+  const geometry::GridSpec& g = state.warm.world ? state.warm.world->grid : m.grid;
+  if (g.rows != m.grid.rows || g.cols != m.grid.cols || g.fine_rows != m.grid.fine_rows ||
+      g.fine_cols != m.grid.fine_cols || g.altitudes_m != m.grid.altitudes_m ||
+      g.cell_m != m.grid.cell_m) {
+    throw mission::InputError(source.string(), "",
+                              "expected the state of a plan of this mission, but its voxel maps "
+                              "are on another grid than the mission's");
+  }
+  if (!state.warm.q.empty() &&
+      !(std::isfinite(state.warm.energy_quantum) && state.warm.energy_quantum > 0.0)) {
+    throw mission::InputError(source.string(), "",
+                              "expected a uavplan re-plan state file: a Q table with a battery "
+                              "quantum that is not a positive number");
   }
   return std::move(state.warm);
 }

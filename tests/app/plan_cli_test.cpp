@@ -311,6 +311,50 @@ TEST(PlanCli, ReplanFromASavedStateGivesTheSameBytesAndRefusesAnotherPlan) {
   EXPECT_THAT(b.err, HasSubstr("got paper"));
 }
 
+// A damaged state file (cut anywhere: in the header, the fingerprint, the Q table, the voxel maps,
+// just before the end mark; empty; other bytes; one byte too many) is bad input: exit 2, one line
+// naming the file and what is wrong, and no output file.
+TEST(PlanCli, ReplanRefusesATruncatedOrGarbageStateInOneLine) {
+  TempDir dir;
+  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  const fs::path update = dir.write(
+      "u.json",
+      R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
+  const fs::path plan = dir.path() / "plan.json", state = dir.path() / "plan.state";
+  ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "-o", plan.string(),
+                 "--save-state", state.string()})
+                .code,
+            0);
+  const std::string bytes = slurp(state);
+  ASSERT_GT(bytes.size(), 4096U);
+  const fs::path none = dir.path() / "none.json";
+  const auto replan_with = [&](const std::string& content) {
+    const fs::path bad = dir.write("bad.state", content);
+    return run({"replan", mission.string(), plan.string(), update.string(), "--at-time", "190",
+                "--state", bad.string(), "-o", none.string()});
+  };
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"", "truncated at the header"},
+      {bytes.substr(0, 10), "truncated at the header"},
+      {bytes.substr(0, 40), "truncated at the mission"},
+      {bytes.substr(0, 2000), "truncated"},
+      {bytes.substr(0, bytes.size() / 2), "truncated"},
+      {bytes.substr(0, bytes.size() - 1), "truncated at the end mark"},
+      {bytes + "x", "a bad end mark"},
+      {std::string(bytes.size(), '\x5a'), "does not start with UAVPLAN-STATE"},
+      {"UAVPLAN-STATE\n" + std::string(200, '\x01'), "does not start with UAVPLAN-STATE"}};
+  for (const auto& [content, why] : cases) {
+    const CliResult r = replan_with(content);
+    EXPECT_EQ(r.code, 2) << content.size() << " bytes: " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1U) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("bad.state: expected a uavplan re-plan state file"));
+    EXPECT_THAT(r.err, HasSubstr(why)) << content.size() << " bytes";
+    EXPECT_FALSE(fs::exists(none));
+  }
+  // The intact file still works.
+  EXPECT_EQ(replan_with(bytes).code, 0);
+}
+
 // --policy route plans lazily (the stderr report, an empty Fig. 2 policy) and verifies;
 // --policy full is the default's output on a small grid; a bad value is exit 2 naming the flag.
 TEST(PlanCli, PolicyScopeRouteIsLazyFullIsTheDefault) {

@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <random>
 #include <sstream>
 
@@ -271,6 +273,36 @@ TEST(ReplanState, RefusesAnotherMissionAnotherPlanAndOtherFiles) {
   planner::PlannerResult no_world = o.r;
   no_world.world.reset();
   EXPECT_THROW(planner::state_to_bytes(o.m, no_world), std::invalid_argument);
+}
+
+// A file damaged past its fingerprint and digest (which say nothing of the voxel maps' own grid
+// or of the quantum's bytes) is refused too: maps of another shape or a warm start with a NaN or
+// negative quantum never reach the re-plan.
+TEST(ReplanState, RefusesVoxelMapsOfAnotherGridAndABadQuantum) {
+  const Original& o = original();
+  const std::string bytes = planner::state_to_bytes(o.m, o.r);
+  const std::size_t quantum_at = 16 + 4 + 4 + 8 + planner::mission_fingerprint(o.m).size() + 8;
+  const std::size_t grid_at = quantum_at + 8 + 8 + 8 * o.r.coarse.q.size();
+  const auto with_double = [&](std::size_t at, double v) {
+    std::string b = bytes;
+    std::memcpy(b.data() + at, &v, sizeof v);
+    return b;
+  };
+  double cell_m = 0.0;
+  std::memcpy(&cell_m, bytes.data() + grid_at + 20, sizeof cell_m);  // after five u32
+  ASSERT_EQ(cell_m, o.m.grid.cell_m);
+  EXPECT_THAT(state_error(with_double(grid_at + 20, 2.0 * cell_m), o.m, o.r.plan),
+              AllOf(HasSubstr("s.state"), HasSubstr("on another grid than the mission's")));
+  EXPECT_THAT(state_error(with_double(grid_at + 28, 35.0), o.m, o.r.plan),  // the first altitude
+              HasSubstr("on another grid than the mission's"));
+  double quantum = 0.0;
+  std::memcpy(&quantum, bytes.data() + quantum_at, sizeof quantum);
+  ASSERT_EQ(quantum, o.r.coarse.energy_quantum);
+  for (double bad : {std::nan(""), -quantum, 0.0}) {
+    EXPECT_THAT(state_error(with_double(quantum_at, bad), o.m, o.r.plan),
+                HasSubstr("a Q table with a battery quantum that is not a positive number"))
+        << bad;
+  }
 }
 
 }  // namespace
