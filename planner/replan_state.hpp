@@ -59,7 +59,8 @@ ReplanState read_state(const std::filesystem::path& file);
 
 /// The warm start of a state checked against the mission and the plan a re-plan starts from:
 /// mission::InputError naming `source` when the mission's fingerprint (the first line that
-/// differs) or the plan's digest is not the state's, or the grid differs.
+/// differs) or the plan's digest is not the state's, or the grid differs (the voxel maps' own
+/// copy of it included), or a Q table comes without a positive finite battery quantum.
 WarmStart checked_warm_start(ReplanState state, const mission::Mission& m, const plan::Plan& p,
                              const std::filesystem::path& source);
 

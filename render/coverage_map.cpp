@@ -27,6 +27,7 @@ using detail::fig_scale;
 using detail::fmt;
 using detail::LegendEntry;
 using detail::LegendKind;
+using detail::paper_radio;
 
 Eigen::Vector2d coverage_map_px(const mission::Mission& m, const FigureOptions& o,
                                 const Eigen::Vector2d& p_W) {
@@ -49,14 +50,6 @@ struct SnrRaster {
   std::vector<std::uint8_t> covered;
   double max_db{-1e300};
 };
-
-/// True for the paper's radio (free space, isotropic stations): the map shows the SNR. Otherwise
-/// coverage is a probability (SPEC "Radio models") and the map shows the best station's p.
-bool paper_radio(const mission::Mission& m) {
-  return m.radio.model == channel::RadioModel::free_space &&
-         std::none_of(m.base_stations.begin(), m.base_stations.end(),
-                      [](const channel::BaseStation& b) { return b.antenna.has_value(); });
-}
 
 SnrRaster snr_raster(const mission::Mission& m, double altitude_m, int nx, int ny) {
   const channel::CoverageField field(m.base_stations, m.radio);

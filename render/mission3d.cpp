@@ -8,9 +8,13 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "geometry/world.hpp"
 #include "render/detail/canvas.hpp"
+#include "render/detail/contour.hpp"
+#include "render/detail/figure.hpp"
 #include "render/detail/gl_context.hpp"
 #include "render/detail/scene.hpp"
 #include "render/render.hpp"
@@ -206,11 +210,13 @@ void add_coverage_layer(const mission::Mission& m, double altitude_m, double exa
   const double dx = m.grid.width_m() / n, dy = m.grid.height_m() / n;
   const float z = static_cast<float>(altitude_m * exaggeration);
   const Rgba color = Rgba::of(p.coverage, 0.13f);
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(n) * n, 0);  // [r·n + c]
   for (int r = 0; r < n; ++r) {
     const double y = (r + 0.5) * dy;
     int run = -1;
     for (int c = 0; c <= n; ++c) {
       const bool cov = c < n && field.covered({(c + 0.5) * dx, y, altitude_m});
+      if (cov) mask[static_cast<std::size_t>(r) * n + c] = 1;
       if (cov && run < 0) run = c;
       if (!cov && run >= 0) {
         const auto x0 = static_cast<float>(run * dx), x1 = static_cast<float>(c * dx);
@@ -221,9 +227,24 @@ void add_coverage_layer(const mission::Mission& m, double altitude_m, double exa
       }
     }
   }
-  // Eq. 1 disc edge of every station at this altitude (of a large mission: of the stations
-  // drawn), cut where it leaves the area.
   const Rgba ring = Rgba::of(p.coverage, 0.9f);
+  // A 3GPP model (coverage is a probability) or a sector antenna has no closed-form range:
+  // eq. 1's disc would be wrong there. The edge drawn is then the covered raster's own outline
+  // (marching squares between the sample centres), what the mission's model gives.
+  if (!detail::paper_radio(m)) {
+    for (const detail::ContourSegment& e : detail::marching_squares(mask, n, n)) {
+      detail::Strip strip;
+      strip.width_px = 1.5f;
+      for (const auto& [i, j] : {std::pair{e.x0, e.y0}, std::pair{e.x1, e.y1}}) {
+        strip.v.push_back(
+            {{static_cast<float>((i + 0.5) * dx), static_cast<float>((j + 0.5) * dy), z}, ring});
+      }
+      scene.strips.push_back(std::move(strip));
+    }
+    return;
+  }
+  // The paper's model: eq. 1 disc edge of every station at this altitude (of a large mission: of
+  // the stations drawn), cut where it leaves the area.
   const std::size_t station_step = station_draw_step(m);
   for (std::size_t si = 0; si < m.base_stations.size(); si += station_step) {
     const auto& s = m.base_stations[si];
@@ -469,6 +490,20 @@ std::vector<detail::LegendEntry> mission_legend(const mission::Mission& m, const
     std::snprintf(buf, sizeof buf, "covered at %.0f m", cov_alt);
     e.push_back(
         {buf, Color::of(p.coverage, 0.3), detail::LegendKind::patch, Color::of(p.coverage)});
+    if (!detail::paper_radio(m)) {
+      // Say why there are no per-station rings (docs/render.md).
+      const bool gpp = m.radio.model != channel::RadioModel::free_space;
+      if (gpp) {
+        std::snprintf(buf, sizeof buf, "coverage edge (p = %.2f, %s)",
+                      m.radio.min_coverage_probability, channel::to_string(m.radio.model));
+      } else {
+        std::snprintf(buf, sizeof buf, "coverage edge (SNR = %.0f dB)", m.radio.min_snr_db);
+      }
+      e.push_back({buf, Color::of(p.coverage, 0.9), detail::LegendKind::line});
+      const std::string why =
+          gpp ? "no eq. 1 rings: no closed-form range" : "no eq. 1 rings: sector antennas";
+      e.push_back({why, Color{1, 1, 1, 0}, detail::LegendKind::patch, Color{1, 1, 1, 0}});
+    }
   }
   if (mission::large_mission(m)) {
     // What the downsampling left out (mission::large_mission), as two lines of text.

@@ -5,6 +5,12 @@
 
 namespace uavplan::render::detail {
 
+bool paper_radio(const mission::Mission& m) {
+  return m.radio.model == channel::RadioModel::free_space &&
+         std::none_of(m.base_stations.begin(), m.base_stations.end(),
+                      [](const channel::BaseStation& b) { return b.antenna.has_value(); });
+}
+
 double fig_scale(const FigureOptions& o) {
   return std::min(o.width_px / 1000.0, o.height_px / 750.0);
 }

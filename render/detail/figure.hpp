@@ -9,6 +9,12 @@
 
 namespace uavplan::render::detail {
 
+/// True for the paper's radio (free space, isotropic stations): coverage is eq. 1's disc per
+/// station and the coverage map shows the SNR. Otherwise coverage is a probability (SPEC "Radio
+/// models") or a sector pattern, with no closed-form range: the coverage map shows the best
+/// station's p and the 3D views outline the covered raster instead of drawing eq. 1 rings.
+bool paper_radio(const mission::Mission& m);
+
 /// Scale of the figure's fonts and margins: 1 at 1000 × 750 px.
 double fig_scale(const FigureOptions& o);
 

@@ -281,6 +281,67 @@ TEST_F(RenderTest, CoverageLayerTintsCoveredGroundOnly) {
   EXPECT_GT(covered_ground.b, covered_ground.r);  // tinted toward blue
 }
 
+// The blue edge of the coverage layer is eq. 1's ring only under the paper's model: with a 3GPP
+// model (p ≥ min_coverage_probability, no closed-form range) the ring's pixels stay unringed and
+// the edge drawn is the covered raster's outline, well inside eq. 1's disc here.
+TEST_F(RenderTest, CoverageEdgeIsEqOnesRingOnlyUnderFreeSpace) {
+  auto m = tiny_mission();
+  channel::BaseStation s;
+  s.id = "a";
+  s.type = channel::StationType::aerial;
+  s.position_m = {200, 200, 60};
+  s.tx_power_dbm = 0.0;
+  m.base_stations = {s};
+  const double alt_m = 20.0;
+  const auto r = channel::coverage_radius_m(s, alt_m, m.radio);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_GT(*r, 100.0);
+  ASSERT_LT(*r, 190.0);  // the whole ring inside the 400 m area
+  RenderOptions o = small(View::top);
+  o.width_px = 640;
+  o.height_px = 480;
+  o.overlay = false;  // no legend over the map (its coverage entries are blue too)
+  o.coverage_altitude_m = alt_m;
+  const Camera cam = mission_camera(m, o);
+  const Palette pal;
+  // The points of 12 around a circle of radius_m about the station whose pixel (or one within
+  // tol_px) has the ring colour (alpha 0.9 over the ground), as "0 1 2 ...".
+  const auto ringed = [&](const fs::path& f, double radius_m, int tol_px) {
+    const Png img(f);
+    EXPECT_TRUE(img.ok());
+    std::string hits;
+    for (int k = 0; k < 12; ++k) {
+      const double a = 2.0 * M_PI * k / 12.0;  // off the diagonals: the start cell is blue
+      const Eigen::Vector3d q{200 + radius_m * std::cos(a), 200 + radius_m * std::sin(a), alt_m};
+      const Eigen::Vector2d px = cam.project(q)->head<2>();
+      bool hit = false;
+      for (int dy = -tol_px; dy <= tol_px; ++dy) {
+        for (int dx = -tol_px; dx <= tol_px; ++dx) {
+          hit =
+              hit || ColorNear(img.at(Eigen::Vector2d(px.x() + dx, px.y() + dy)), pal.coverage, 40);
+        }
+      }
+      if (hit) hits += std::to_string(k) + " ";
+    }
+    return hits;
+  };
+  const std::string all = "0 1 2 3 4 5 6 7 8 9 10 11 ";
+  render_mission_3d(m, nullptr, o, dir_ / "ring-free-space.png");
+  EXPECT_EQ(ringed(dir_ / "ring-free-space.png", *r, 1), all);
+  m.radio.model = channel::RadioModel::uma_av;
+  // Under UMa-AV the station covers a smaller disc at 20 m (p ≥ 0.9 needs a shadowing margin).
+  const channel::CoverageField field(m.base_stations, m.radio);
+  ASSERT_TRUE(field.covered({200, 200 + 0.3 * *r, alt_m}));
+  ASSERT_FALSE(field.covered({200, 200 + 0.9 * *r, alt_m}));
+  render_mission_3d(m, nullptr, o, dir_ / "ring-3gpp.png");
+  EXPECT_EQ(ringed(dir_ / "ring-3gpp.png", *r, 1), "");
+  // ... and its own edge is drawn: ring-coloured pixels on the covered raster's outline.
+  double edge_m = 0.3 * *r;
+  while (field.covered({200, 200 + edge_m, alt_m})) edge_m += 1.0;
+  EXPECT_EQ(ringed(dir_ / "ring-3gpp.png", edge_m, 2), all)
+      << "edge at " << edge_m << " m, eq. 1 ring at " << *r << " m";
+}
+
 // Policy map: power-station green, no-fly red, destination gold and the regular blue at the
 // cells' pixels (corner region away from letters, route outline and markers).
 TEST_F(RenderTest, PolicyMapCellsHaveTheirColours) {
