@@ -105,10 +105,15 @@ function(uavplan_add_fuzzer name)
 endfunction()
 
 # The mission reader (mission/mission_io), the OpenCelliD station-file reader
-# (mission/station_file), the update-file reader of `uavplan replan` (mission/update) and the
-# plan-file reader (plan/plan_io).
+# (mission/station_file), the update-file reader of `uavplan replan` (mission/update), the
+# plan-file reader (plan/plan_io) and the re-plan state reader (planner/replan_state).
 uavplan_add_fuzzer(fuzz_mission_reader SOURCE fuzz_mission_reader.cpp TARGETS uavplan_mission)
 uavplan_add_fuzzer(fuzz_station_file SOURCE fuzz_station_file.cpp TARGETS uavplan_mission)
 uavplan_add_fuzzer(fuzz_update_reader SOURCE fuzz_update_reader.cpp TARGETS uavplan_mission)
 uavplan_add_fuzzer(fuzz_plan_reader SOURCE fuzz_plan_reader.cpp TARGETS uavplan_mission
                    uavplan_plan)
+# The re-plan state reader of `uavplan replan --state` (planner/replan_state): the planner's
+# sources carry the instrumentation (coarse, fine, channel, geometry are linked as built). It
+# reads the mission and plan it checks states against from fuzz/replan_state/.
+uavplan_add_fuzzer(fuzz_replan_state SOURCE fuzz_replan_state.cpp TARGETS uavplan_planner)
+target_compile_definitions(fuzz_replan_state PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
