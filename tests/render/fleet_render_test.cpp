@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "render/render.hpp"
-#include "tests/render/png_reader.hpp"
+#include "tests/render/render_support.hpp"
 
 namespace uavplan::render {
 namespace {
@@ -41,16 +41,7 @@ Rgb8 over_white(Rgb8 c) {
 
 /// 4 × 4 cells of 100 m, power stations (1, 2) and (0, 3); no base stations.
 mission::Mission tiny_fleet_mission() {
-  mission::Mission m;
-  m.name = "tiny-fleet";
-  m.grid.rows = 4;
-  m.grid.cols = 4;
-  m.grid.cell_m = 100.0;
-  m.grid.fine_rows = 4;
-  m.grid.fine_cols = 4;
-  m.grid.altitudes_m = {10.0, 20.0, 30.0};
-  m.start = {0, 0};
-  m.destination = {3, 3};
+  mission::Mission m = test::four_by_four("tiny-fleet");
   m.power_stations = {{1, 2}, {0, 3}};
   return m;
 }

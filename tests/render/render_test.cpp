@@ -14,7 +14,7 @@
 #include <string>
 
 #include "render/detail/scene.hpp"
-#include "tests/render/png_reader.hpp"
+#include "tests/render/render_support.hpp"
 
 namespace uavplan::render {
 namespace {
@@ -55,16 +55,7 @@ class RenderTest : public ::testing::Test {
 /// 4 × 4 cells of 100 m: start (0,0), power station (1,2), no-fly (2,1), destination (3,3),
 /// one box in cell (3,0). No base stations: nothing translucent covers the pixels we test.
 mission::Mission tiny_mission() {
-  mission::Mission m;
-  m.name = "tiny";
-  m.grid.rows = 4;
-  m.grid.cols = 4;
-  m.grid.cell_m = 100.0;
-  m.grid.fine_rows = 4;
-  m.grid.fine_cols = 4;
-  m.grid.altitudes_m = {10.0, 20.0, 30.0};
-  m.start = {0, 0};
-  m.destination = {3, 3};
+  mission::Mission m = test::four_by_four("tiny");
   m.power_stations = {{1, 2}};
   m.no_fly_cells = {{2, 1}};
   m.obstacles = {{{20.0, 320.0, 0.0}, {80.0, 380.0, 30.0}}};

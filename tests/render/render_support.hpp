@@ -1,6 +1,6 @@
-// The render tests' PNG reader: decodes a PNG the renderer wrote (cairo) and reads its pixels as
-// render::Rgb8, so that a test can look where the camera or the figure layout says things are.
-// Shared by test_render and test_render_fleet (one copy, one definition of "near").
+// What test_render and test_render_fleet share: the PNG reader (decodes a PNG the renderer wrote
+// with cairo and reads its pixels as render::Rgb8, so that a test can look where the camera or
+// the figure layout says things are; one definition of "near") and the 4 × 4 area both draw on.
 #pragma once
 
 #include <cairo.h>
@@ -11,10 +11,28 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <string>
 
+#include "mission/mission.hpp"
 #include "render/render.hpp"
 
 namespace uavplan::render::test {
+
+/// 4 × 4 cells of 100 m, fine 4 × 4 × {10, 20, 30} m, start (0, 0), destination (3, 3); nothing
+/// else (each test adds its stations, cells and boxes).
+inline mission::Mission four_by_four(const std::string& name) {
+  mission::Mission m;
+  m.name = name;
+  m.grid.rows = 4;
+  m.grid.cols = 4;
+  m.grid.cell_m = 100.0;
+  m.grid.fine_rows = 4;
+  m.grid.fine_cols = 4;
+  m.grid.altitudes_m = {10.0, 20.0, 30.0};
+  m.start = {0, 0};
+  m.destination = {3, 3};
+  return m;
+}
 
 /// A decoded PNG (owns the cairo surface).
 class Png {
