@@ -249,16 +249,29 @@ TEST(PlanCli, ReplanOnAChangedMapAndVerifyBothHalves) {
   EXPECT_FALSE(fs::exists(none));
 }
 
-TEST(PlanCli, ReplanFromASavedStateGivesTheSameBytesAndRefusesAnotherPlan) {
-  TempDir dir;
-  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
-  const fs::path update = dir.write(
+/// The small mission (m.json), an update that adds a zone (u.json) and the mission's plan
+/// (plan.json, --fine exact) with its re-plan state (plan.state), in dir.
+struct SavedState {
+  fs::path mission, update, plan, state;
+  CliResult planned;  ///< of `plan m.json --fine exact -o plan.json --save-state plan.state`
+};
+SavedState plan_with_state(const TempDir& dir) {
+  SavedState s;
+  s.mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
+  s.update = dir.write(
       "u.json",
       R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
-  const fs::path plan = dir.path() / "plan.json", state = dir.path() / "plan.state";
+  s.plan = dir.path() / "plan.json";
+  s.state = dir.path() / "plan.state";
+  s.planned = run({"plan", s.mission.string(), "--fine", "exact", "-o", s.plan.string(),
+                   "--save-state", s.state.string()});
+  return s;
+}
+
+TEST(PlanCli, ReplanFromASavedStateGivesTheSameBytesAndRefusesAnotherPlan) {
+  TempDir dir;
+  const auto [mission, update, plan, state, p] = plan_with_state(dir);
   const fs::path plain = dir.path() / "plain.json", plan2 = dir.path() / "plan2.json";
-  CliResult p = run({"plan", mission.string(), "--fine", "exact", "-o", plan.string(),
-                     "--save-state", state.string()});
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_THAT(p.err, HasSubstr("wrote the re-plan state"));
   ASSERT_TRUE(fs::exists(state));
@@ -316,16 +329,11 @@ TEST(PlanCli, ReplanFromASavedStateGivesTheSameBytesAndRefusesAnotherPlan) {
 // naming the file and what is wrong, and no output file.
 TEST(PlanCli, ReplanRefusesATruncatedOrGarbageStateInOneLine) {
   TempDir dir;
-  const fs::path mission = dir.write("m.json", uavplan::fixtures::small_mission_json());
-  const fs::path update = dir.write(
-      "u.json",
-      R"({ "add_no_fly_zones": [ { "center_m": [1400, 1625], "radius_m": 60, "top_m": 100 } ] })");
-  const fs::path plan = dir.path() / "plan.json", state = dir.path() / "plan.state";
-  ASSERT_EQ(run({"plan", mission.string(), "-q", "--fine", "exact", "-o", plan.string(),
-                 "--save-state", state.string()})
-                .code,
-            0);
-  const std::string bytes = slurp(state);
+  // A lambda cannot capture structured bindings before clang 16: plain names.
+  const SavedState saved = plan_with_state(dir);
+  ASSERT_EQ(saved.planned.code, 0) << saved.planned.err;
+  const fs::path &mission = saved.mission, &update = saved.update, &plan = saved.plan;
+  const std::string bytes = slurp(saved.state);
   ASSERT_GT(bytes.size(), 4096U);
   const fs::path none = dir.path() / "none.json";
   const auto replan_with = [&](const std::string& content) {
