@@ -2,7 +2,6 @@
 // camera (or the figure layout) says things must be. Small images so that the suite is quick.
 #include "render/render.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 #include <unistd.h>
@@ -15,48 +14,14 @@
 #include <string>
 
 #include "render/detail/scene.hpp"
+#include "tests/render/render_support.hpp"
 
 namespace uavplan::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A decoded PNG (owns the cairo surface).
-class Png {
- public:
-  explicit Png(const fs::path& p) : s_(cairo_image_surface_create_from_png(p.c_str())) {}
-  ~Png() { cairo_surface_destroy(s_); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  bool ok() const { return cairo_surface_status(s_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(s_); }
-  int height() const { return cairo_image_surface_get_height(s_); }
-  Rgb8 at(int x, int y) const {
-    const unsigned char* d = cairo_image_surface_get_data(s_);
-    const int stride = cairo_image_surface_get_stride(s_);
-    std::uint32_t w = 0;
-    std::memcpy(&w, d + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4);
-    return {static_cast<std::uint8_t>(w >> 16), static_cast<std::uint8_t>(w >> 8),
-            static_cast<std::uint8_t>(w)};
-  }
-  Rgb8 at(const Eigen::Vector2d& p) const {
-    return at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
-  }
-  /// Pixels within tol (per channel) of c.
-  int count(Rgb8 c, int tol) const {
-    int n = 0;
-    for (int y = 0; y < height(); ++y) {
-      for (int x = 0; x < width(); ++x) n += near(at(x, y), c, tol) ? 1 : 0;
-    }
-    return n;
-  }
-  static bool near(Rgb8 a, Rgb8 b, int tol) {
-    return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-  }
-
- private:
-  cairo_surface_t* s_;
-};
+using test::Png;
 
 ::testing::AssertionResult ColorNear(Rgb8 got, Rgb8 want, int tol) {
   if (Png::near(got, want, tol)) return ::testing::AssertionSuccess();
@@ -90,16 +55,7 @@ class RenderTest : public ::testing::Test {
 /// 4 × 4 cells of 100 m: start (0,0), power station (1,2), no-fly (2,1), destination (3,3),
 /// one box in cell (3,0). No base stations: nothing translucent covers the pixels we test.
 mission::Mission tiny_mission() {
-  mission::Mission m;
-  m.name = "tiny";
-  m.grid.rows = 4;
-  m.grid.cols = 4;
-  m.grid.cell_m = 100.0;
-  m.grid.fine_rows = 4;
-  m.grid.fine_cols = 4;
-  m.grid.altitudes_m = {10.0, 20.0, 30.0};
-  m.start = {0, 0};
-  m.destination = {3, 3};
+  mission::Mission m = test::four_by_four("tiny");
   m.power_stations = {{1, 2}};
   m.no_fly_cells = {{2, 1}};
   m.obstacles = {{{20.0, 320.0, 0.0}, {80.0, 380.0, 30.0}}};
@@ -314,6 +270,67 @@ TEST_F(RenderTest, CoverageLayerTintsCoveredGroundOnly) {
   EXPECT_TRUE(ColorNear(far_ground, pal.regular, 2));
   EXPECT_FALSE(ColorNear(covered_ground, pal.regular, 6));
   EXPECT_GT(covered_ground.b, covered_ground.r);  // tinted toward blue
+}
+
+// The blue edge of the coverage layer is eq. 1's ring only under the paper's model: with a 3GPP
+// model (p ≥ min_coverage_probability, no closed-form range) the ring's pixels stay unringed and
+// the edge drawn is the covered raster's outline, well inside eq. 1's disc here.
+TEST_F(RenderTest, CoverageEdgeIsEqOnesRingOnlyUnderFreeSpace) {
+  auto m = tiny_mission();
+  channel::BaseStation s;
+  s.id = "a";
+  s.type = channel::StationType::aerial;
+  s.position_m = {200, 200, 60};
+  s.tx_power_dbm = 0.0;
+  m.base_stations = {s};
+  const double alt_m = 20.0;
+  const auto r = channel::coverage_radius_m(s, alt_m, m.radio);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_GT(*r, 100.0);
+  ASSERT_LT(*r, 190.0);  // the whole ring inside the 400 m area
+  RenderOptions o = small(View::top);
+  o.width_px = 640;
+  o.height_px = 480;
+  o.overlay = false;  // no legend over the map (its coverage entries are blue too)
+  o.coverage_altitude_m = alt_m;
+  const Camera cam = mission_camera(m, o);
+  const Palette pal;
+  // The points of 12 around a circle of radius_m about the station whose pixel (or one within
+  // tol_px) has the ring colour (alpha 0.9 over the ground), as "0 1 2 ...".
+  const auto ringed = [&](const fs::path& f, double radius_m, int tol_px) {
+    const Png img(f);
+    EXPECT_TRUE(img.ok());
+    std::string hits;
+    for (int k = 0; k < 12; ++k) {
+      const double a = 2.0 * M_PI * k / 12.0;  // off the diagonals: the start cell is blue
+      const Eigen::Vector3d q{200 + radius_m * std::cos(a), 200 + radius_m * std::sin(a), alt_m};
+      const Eigen::Vector2d px = cam.project(q)->head<2>();
+      bool hit = false;
+      for (int dy = -tol_px; dy <= tol_px; ++dy) {
+        for (int dx = -tol_px; dx <= tol_px; ++dx) {
+          hit =
+              hit || ColorNear(img.at(Eigen::Vector2d(px.x() + dx, px.y() + dy)), pal.coverage, 40);
+        }
+      }
+      if (hit) hits += std::to_string(k) + " ";
+    }
+    return hits;
+  };
+  const std::string all = "0 1 2 3 4 5 6 7 8 9 10 11 ";
+  render_mission_3d(m, nullptr, o, dir_ / "ring-free-space.png");
+  EXPECT_EQ(ringed(dir_ / "ring-free-space.png", *r, 1), all);
+  m.radio.model = channel::RadioModel::uma_av;
+  // Under UMa-AV the station covers a smaller disc at 20 m (p ≥ 0.9 needs a shadowing margin).
+  const channel::CoverageField field(m.base_stations, m.radio);
+  ASSERT_TRUE(field.covered({200, 200 + 0.3 * *r, alt_m}));
+  ASSERT_FALSE(field.covered({200, 200 + 0.9 * *r, alt_m}));
+  render_mission_3d(m, nullptr, o, dir_ / "ring-3gpp.png");
+  EXPECT_EQ(ringed(dir_ / "ring-3gpp.png", *r, 1), "");
+  // ... and its own edge is drawn: ring-coloured pixels on the covered raster's outline.
+  double edge_m = 0.3 * *r;
+  while (field.covered({200, 200 + edge_m, alt_m})) edge_m += 1.0;
+  EXPECT_EQ(ringed(dir_ / "ring-3gpp.png", edge_m, 2), all)
+      << "edge at " << edge_m << " m, eq. 1 ring at " << *r << " m";
 }
 
 // Policy map: power-station green, no-fly red, destination gold and the regular blue at the
