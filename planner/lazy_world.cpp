@@ -60,6 +60,34 @@ HubBox box_of(const GridSpec& g, const MacroCell& cell, Pred take) {
   return b;
 }
 
+// A fine cell and its distance from the macro cell's centre in fine cells (hub_voxels' measure).
+struct RingCell {
+  double d;
+  int row, col;
+};
+
+// Inclusive fine-cell range of a hub; row1 < 0 = none found.
+struct FineRange {
+  int row0{0}, row1{-1}, col0{0}, col1{-1};
+};
+
+constexpr double kNoDistance = 1e300;
+
+// Every fine cell, nearest to the centre first (ties in row-major order), with hub_voxels' own
+// distance expression so that the nearest set is the same.
+std::vector<RingCell> cells_by_distance_from_centre(const GridSpec& g) {
+  const double cx = g.fine_cols / 2.0, cy = g.fine_rows / 2.0;
+  std::vector<RingCell> out;
+  out.reserve(static_cast<std::size_t>(g.fine_rows) * g.fine_cols);
+  for (int r = 0; r < g.fine_rows; ++r) {
+    for (int c = 0; c < g.fine_cols; ++c)
+      out.push_back({std::hypot(c + 0.5 - cx, r + 0.5 - cy), r, c});
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const RingCell& a, const RingCell& b) { return a.d < b.d; });
+  return out;
+}
+
 }  // namespace
 
 std::size_t BuiltCell::bytes() const {
@@ -166,9 +194,13 @@ LazyMacroCosts::LazyMacroCosts(LazyFineWorld& world, const mission::Mission& m)
 //     aligned.
 //  3. Those ends lie in boxes known without the voxel map: a cell whose pad column has a free
 //     voxel has exactly those voxels as its hub (hub_voxels), and take-off and landing use pad
-//     voxels too, so its end lies in the box of the pad fine cells' centres; any other cell's
-//     hub (and the mid-air entry) lies somewhere among the cell's fine-cell centres. Probing the
-//     pad column costs levels × pad cells point queries, not a voxel map.
+//     voxels too, so its end lies in the box of the pad fine cells' centres; a cell whose pad
+//     column is blocked has as hub the free voxels nearest (horizontally) to the centre, which
+//     the same point queries find in order of that distance, so its end lies in their fine
+//     cells' box; the start, the destination and a mid-air start's cell keep the pad box or the
+//     whole cell (take-off, landing and the entry are not at the hub). Probing the pad column
+//     costs levels × pad cells point queries, a blocked one up to levels × fine cells, never a
+//     voxel map.
 //  4. Time is length / speed, so time ≥ gap / speed. Energy of the path is a sum of
 //     flight_energy(length_i, climb_i) over its segments, linear in length with a positive
 //     per-metre coefficient plus a non-negative climb term (SPEC's linear model, and the
@@ -189,6 +221,14 @@ coarse::MacroMap LazyMacroCosts::bounds_map(unsigned threads) {
   const std::vector<Voxel> pad = fine::pad_column(g);
   const fine::FreeSpace& space = world_.space();
   std::vector<std::uint8_t> pad_free(g.macro_count(), 0);
+  // Where the pad column is blocked (a coverage hole, a building over the centre), the hub is
+  // hub_voxels' second rule: the free voxels horizontally nearest to the centre. The same point
+  // queries find them without a voxel map — fine cells in order of that distance, stopping past
+  // the first distance with a free voxel — and their fine-cell range is the hub's exact box
+  // (without it the bound had to allow the whole cell, and the search built most cells of a map
+  // with holes). No free voxel at all: the whole cell (it will turn no-fly when built).
+  const std::vector<RingCell> rings = cells_by_distance_from_centre(g);
+  std::vector<FineRange> hub_range(g.macro_count(), FineRange{});
   util::parallel_for(g.macro_count(), threads, [&](std::size_t i) {
     const MacroCell c = geometry::macro_from_index(g, i);
     if (map.is_no_fly(to_coarse(c))) return;  // never entered: its bounds do not matter
@@ -198,6 +238,21 @@ coarse::MacroMap LazyMacroCosts::bounds_map(unsigned threads) {
         return;
       }
     }
+    double best = kNoDistance;
+    FineRange r{g.fine_rows, -1, g.fine_cols, -1};
+    for (const RingCell& rc : rings) {
+      if (rc.d > best + 1e-12) break;
+      for (int level = 0; level < g.levels(); ++level) {
+        if (space.point_reasons(geometry::voxel_center_W(g, c, Voxel{rc.row, rc.col, level})) ==
+            0) {
+          best = std::min(best, rc.d);
+          r = FineRange{std::min(r.row0, rc.row), std::max(r.row1, rc.row),
+                        std::min(r.col0, rc.col), std::max(r.col1, rc.col)};
+          break;
+        }
+      }
+    }
+    if (r.row1 >= 0) hub_range[i] = r;
   });
   world_.stats().cells_probed += static_cast<std::int64_t>(g.macro_count());
   // 2. Per cell the box of its hub: the pad's fine-cell centres, or all of them. The boxes are
@@ -209,9 +264,18 @@ coarse::MacroMap LazyMacroCosts::bounds_map(unsigned threads) {
   const bool has_air = world_.air().has_value();
   const MacroCell air_cell = has_air ? world_.air()->cell : MacroCell{-1, -1};
   auto box = [&](const MacroCell& c) {
-    const bool hub_at_pad =
-        pad_free[geometry::macro_index(g, c)] != 0 && !(has_air && c == air_cell);
+    const std::size_t i = geometry::macro_index(g, c);
+    const bool special = (has_air && c == air_cell) || c == m_.start || c == m_.destination;
+    const bool hub_at_pad = pad_free[i] != 0 && !(has_air && c == air_cell);
     HubBox b = hub_at_pad ? pad_box : any_box;
+    // Take-off, landing and the mid-air entry do not start or end at the hub: those cells keep
+    // the pad-or-anywhere box.
+    if (!hub_at_pad && !special && hub_range[i].row1 >= 0) {
+      const FineRange& r = hub_range[i];
+      b = box_of(g, origin, [&](const geometry::FineCell& f) {
+        return f.row >= r.row0 && f.row <= r.row1 && f.col >= r.col0 && f.col <= r.col1;
+      });
+    }
     const double dx = c.col * g.cell_m, dy = c.row * g.cell_m;
     return HubBox{b.x0 + dx, b.x1 + dx, b.y0 + dy, b.y1 + dy};
   };

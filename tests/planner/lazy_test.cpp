@@ -121,6 +121,10 @@ TEST(LazyBounds, NeverAboveTheFineLevelsCosts) {
     }
   }
   EXPECT_GT(moves, 1000);
+  // Cells whose pad column is blocked (coverage holes of the random missions) are bounded at
+  // their true hub, not anywhere in the cell: 98.9 % of the moves are tight (94.1 % with the
+  // whole-cell box).
+  EXPECT_GE(tight * 100, moves * 98);
   std::printf("bounds: %d of %d open moves tight in time\n", tight, moves);
 }
 
