@@ -372,6 +372,27 @@ PadConflict find_conflict(const FleetProblem& p, const std::vector<FleetPath>& p
   return best;
 }
 
+/// The tick CBS branches on: the last one of the run from the first overloaded tick during which
+/// every UAV of `conflict` keeps holding the cell. Any overloaded (cell, tick) gives a complete
+/// split (in a valid schedule one of those UAVs does not hold the pad then); the last tick of
+/// the shared run makes the cheap child ("the later UAV does not hold the pad at the end of the
+/// overlap") push that UAV's hold past the whole overlap at once instead of one tick per node.
+int last_shared_tick(const FleetProblem& p, const std::vector<FleetPath>& paths,
+                     const PadConflict& conflict) {
+  // The end of the run: the earliest end of the conflicting holds that contain the tick.
+  int end = kForever;
+  for (int a : conflict.agents) {
+    const FleetPath& f = paths[static_cast<std::size_t>(a)];
+    const MacroMap& map = p.agents[static_cast<std::size_t>(a)].map;
+    for (const FleetStop& s : f.stops) {
+      if (s.hold_from >= 0 && s.hold_from <= conflict.tick && conflict.tick < s.hold_to &&
+          map.index(s.cell) == conflict.cell)
+        end = std::min(end, s.hold_to);
+    }
+  }
+  return end == kForever ? conflict.tick : end - 1;
+}
+
 void check_problem(const FleetProblem& p) {
   if (p.agents.empty()) throw std::invalid_argument("coarse::solve_fleet: an empty fleet");
   if (!(p.tick_s > 0.0) || !std::isfinite(p.tick_s))
@@ -505,11 +526,12 @@ FleetResult solve_fleet(const FleetProblem& p) {
     open.pop();
     ++res.stats.cbs_nodes;
     const std::vector<FleetPath> paths = paths_of(id);
-    const PadConflict conflict = find_conflict(p, paths, nullptr);
+    PadConflict conflict = find_conflict(p, paths, nullptr);
     if (!conflict.found) {
       solution = id;
       break;
     }
+    conflict.tick = last_shared_tick(p, paths, conflict);
     for (int a : conflict.agents) {
       std::vector<PadConstraint> cons = constraints_of(id, a);
       const PadConstraint added{conflict.cell, conflict.tick};
