@@ -6,7 +6,6 @@
 #include <queue>
 #include <stdexcept>
 #include <tuple>
-#include <unordered_set>
 
 #include "coarse/exact.hpp"
 
@@ -51,7 +50,10 @@ struct AgentModel {
   double hover{0.0};         ///< battery per tick of hover
   std::vector<int> station;  ///< per cell: station slot or -1 (pads > 0, a station of this map)
   int stations{0};
-  std::vector<int> move_ticks;  ///< per (cell, move)
+  std::vector<int> station_cell;  ///< per station slot: its cell
+  std::vector<int> move_ticks;    ///< per (cell, move); 0 = closed
+  std::vector<int> next;          ///< per (cell, move): the cell reached, −1 = closed or no-fly
+  std::vector<double> energy;     ///< per (cell, move): battery the move costs
   int states() const { return n + stations * (r + 1); }
   int air(int cell) const { return cell; }
   int pad(int cell, int p) const {
@@ -73,70 +75,98 @@ AgentModel make_model(const FleetProblem& p, std::size_t agent) {
     const Cell c = a.map.cell(i);
     if (i != dest && a.map.is_power_station(c) && p.pads[static_cast<std::size_t>(i)] > 0) {
       m.station[static_cast<std::size_t>(i)] = m.stations++;
+      m.station_cell.push_back(i);
     }
   }
-  m.move_ticks.assign(static_cast<std::size_t>(m.n) * kNumMoves, 0);
+  const auto slots = static_cast<std::size_t>(m.n) * kNumMoves;
+  m.move_ticks.assign(slots, 0);
+  m.next.assign(slots, -1);
+  m.energy.assign(slots, 0.0);
   for (int i = 0; i < m.n; ++i) {
     for (Move mv : kAllMoves) {
       const Cell c = a.map.cell(i);
       if (!a.map.open(c, mv)) continue;
       const int d = std::max(1, to_ticks(a.map.time_s(c, mv), p.tick_s));
-      m.move_ticks[static_cast<std::size_t>(i) * kNumMoves + static_cast<std::size_t>(mv)] = d;
+      const std::size_t k = static_cast<std::size_t>(i) * kNumMoves + static_cast<std::size_t>(mv);
+      m.move_ticks[k] = d;
       m.dmax = std::max(m.dmax, d);
+      const Cell c1 = neighbour(c, mv);
+      if (a.map.is_no_fly(c1)) continue;
+      m.next[k] = a.map.index(c1);
+      m.energy[k] = a.map.energy(c, mv);
     }
   }
   return m;
 }
 
-std::int64_t key(int cell, int tick) {
-  return (static_cast<std::int64_t>(cell) << 32) | static_cast<std::uint32_t>(tick);
-}
-
-/// One tick of the time-expanded graph: the fullest battery per state and where it came from.
-struct Layer {
-  std::vector<double> battery;
-  std::vector<std::int64_t> parent;  ///< tick · states + state, −1 at the origin
+/// The low level's arrays, kept from call to call (their memory is reused, not their values).
+struct SearchScratch {
+  std::vector<double> battery;       ///< per (tick − t0, state): the fullest battery, kNone
+  std::vector<std::int64_t> parent;  ///< per (tick − t0, state): tick · states + state, −1
 };
 
-/// The time-expanded label search (module comment); horizon = last tick looked at.
+/// The time-expanded label search (module comment); horizon = last tick looked at. Layers are
+/// flat arrays (tick − t0) · states + state, grown as ticks are reached; the relaxations run in
+/// a fixed order (air states by cell, then pad states by cell and progress) so that ties keep
+/// the first label.
 FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constraints,
-                 const std::vector<int>& full_from, int horizon) {
+                 const std::vector<int>& full_from, int horizon, SearchScratch& scratch) {
   const MacroMap& map = *m.map;
   const int S = m.states();
+  const auto SZ = static_cast<std::size_t>(S);
   const double floor_b = map.min_battery() - kBatteryTol;
-  std::unordered_set<std::int64_t> blocked;
+  const int span = std::max(0, horizon - m.t0 + 1);  // ticks t0 … horizon
+  // Per station slot and tick: the pad may not be held during [t, t + 1).
+  std::vector<std::uint8_t> blocked(
+      static_cast<std::size_t>(m.stations) * static_cast<std::size_t>(span), 0);
   std::vector<int> last_blocked(static_cast<std::size_t>(m.n), -1);
   for (const PadConstraint& c : constraints) {
-    blocked.insert(key(c.cell, c.tick));
     int& lb = last_blocked[static_cast<std::size_t>(c.cell)];
     lb = std::max(lb, c.tick);
+    const int slot = m.station[static_cast<std::size_t>(c.cell)];
+    if (slot >= 0 && c.tick >= m.t0 && c.tick <= horizon)
+      blocked[static_cast<std::size_t>(slot) * static_cast<std::size_t>(span) +
+              static_cast<std::size_t>(c.tick - m.t0)] = 1;
   }
   auto full = [&](int cell) {
     return full_from.empty() ? kForever : full_from[static_cast<std::size_t>(cell)];
-  };
-  // Staying on cell's pad during [t, t + 1).
-  auto may_hold = [&](int cell, int t) {
-    return t < full(cell) && blocked.count(key(cell, t)) == 0;
   };
   const int dest = map.index(map.destination());
   const bool dest_ever = full(dest) == kForever;
   const int start = map.index(map.start());
 
-  std::vector<Layer> layers;
-  auto layer = [&](int t) -> Layer& {
-    const auto i = static_cast<std::size_t>(t - m.t0);
-    while (layers.size() <= i) {
-      layers.push_back({std::vector<double>(static_cast<std::size_t>(S), kNone),
-                        std::vector<std::int64_t>(static_cast<std::size_t>(S), -1)});
-    }
-    return layers[i];
+  std::vector<double>& battery = scratch.battery;
+  std::vector<std::int64_t>& parent = scratch.parent;
+  battery.clear();
+  parent.clear();
+  // Layers are allocated up to the farthest tick a relaxation from the current tick can reach;
+  // `alive` is the last layer a relaxation reached (beyond it nothing is alive).
+  std::size_t allocated = 0;
+  std::size_t alive = 0;
+  auto allocate = [&](std::size_t layers) {
+    layers = std::min(layers, static_cast<std::size_t>(span));
+    if (layers <= allocated) return;
+    allocated = layers;
+    battery.resize(allocated * SZ, kNone);
+    parent.resize(allocated * SZ, -1);
   };
   auto relax = [&](int t, int s, double b, std::int64_t from) {
     if (t > horizon || b < floor_b) return;
-    Layer& l = layer(t);
-    if (b > l.battery[static_cast<std::size_t>(s)] + kBatteryTol) {
-      l.battery[static_cast<std::size_t>(s)] = b;
-      l.parent[static_cast<std::size_t>(s)] = from;
+    const auto i = static_cast<std::size_t>(t - m.t0);
+    alive = std::max(alive, i);
+    const std::size_t g = i * SZ + static_cast<std::size_t>(s);
+    if (b > battery[g] + kBatteryTol) {
+      battery[g] = b;
+      parent[g] = from;
+    }
+  };
+  // Hover a tick and every open move, from `cell` with battery b at tick t.
+  auto fly_on = [&](int t, int cell, double b, std::int64_t self) {
+    relax(t + 1, cell, b - m.hover, self);
+    const std::size_t k0 = static_cast<std::size_t>(cell) * kNumMoves;
+    for (std::size_t k = k0; k < k0 + kNumMoves; ++k) {
+      if (m.next[k] < 0) continue;
+      relax(t + m.move_ticks[k], m.next[k], b - m.energy[k], self);
     }
   };
   // 1. The start: on its pad (charged) at the departure tick.
@@ -145,15 +175,19 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
     out.reason = "its start " + to_string(map.start()) + " has no pad";
     return out;
   }
+  allocate(1);
   relax(m.t0, m.pad(start, m.r), 1.0, -1);
   std::int64_t found = -1;
   for (int t = m.t0; t <= horizon && found < 0; ++t) {
-    if (static_cast<std::size_t>(t - m.t0) >= layers.size()) break;  // nothing alive any more
+    const auto i = static_cast<std::size_t>(t - m.t0);
+    if (i > alive) break;  // nothing alive any more
+    allocate(i + static_cast<std::size_t>(m.dmax) + 2);
+    const std::int64_t base = static_cast<std::int64_t>(i) * S;
     // 2. Air states first: they may take a pad within the same tick.
-    for (int cell = 0; cell < m.n && found < 0; ++cell) {
-      const double b = layer(t).battery[static_cast<std::size_t>(cell)];
+    for (int cell = 0; cell < m.n; ++cell) {
+      const double b = battery[i * SZ + static_cast<std::size_t>(cell)];
       if (b == kNone) continue;
-      const std::int64_t self = static_cast<std::int64_t>(t - m.t0) * S + cell;
+      const std::int64_t self = base + cell;
       if (cell == dest && dest_ever && t > last_blocked[static_cast<std::size_t>(dest)]) {
         found = self;  // 3. The first tick the destination is reached and landable: optimal.
         break;
@@ -161,40 +195,25 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
       if (m.station[static_cast<std::size_t>(cell)] >= 0) {
         relax(t, m.pad(cell, 0), m.r == 0 ? 1.0 : b, self);
       }
-      relax(t + 1, cell, b - m.hover, self);
-      const Cell c = map.cell(cell);
-      for (Move mv : kAllMoves) {
-        const int d =
-            m.move_ticks[static_cast<std::size_t>(cell) * kNumMoves + static_cast<std::size_t>(mv)];
-        if (d == 0) continue;
-        const Cell c1 = neighbour(c, mv);
-        if (map.is_no_fly(c1)) continue;
-        relax(t + d, map.index(c1), b - map.energy(c, mv), self);
-      }
+      fly_on(t, cell, b, self);
     }
     if (found >= 0) break;
     // 4. Pad states: stay (free; charged after r ticks), leave to hover, or fly on.
-    for (int cell = 0; cell < m.n; ++cell) {
-      if (m.station[static_cast<std::size_t>(cell)] < 0) continue;
+    for (int slot = 0; slot < m.stations; ++slot) {
+      const int cell = m.station_cell[static_cast<std::size_t>(slot)];
+      const bool may_hold =
+          t < full(cell) &&
+          blocked[static_cast<std::size_t>(slot) * static_cast<std::size_t>(span) + i] == 0;
       for (int p = 0; p <= m.r; ++p) {
         const int s = m.pad(cell, p);
-        const double b = layer(t).battery[static_cast<std::size_t>(s)];
+        const double b = battery[i * SZ + static_cast<std::size_t>(s)];
         if (b == kNone) continue;
-        const std::int64_t self = static_cast<std::int64_t>(t - m.t0) * S + s;
-        if (may_hold(cell, t)) {
+        const std::int64_t self = base + s;
+        if (may_hold) {
           const int p1 = std::min(p + 1, m.r);
           relax(t + 1, m.pad(cell, p1), p1 >= m.r ? 1.0 : b, self);
         }
-        relax(t + 1, cell, b - m.hover, self);
-        const Cell c = map.cell(cell);
-        for (Move mv : kAllMoves) {
-          const int d = m.move_ticks[static_cast<std::size_t>(cell) * kNumMoves +
-                                     static_cast<std::size_t>(mv)];
-          if (d == 0) continue;
-          const Cell c1 = neighbour(c, mv);
-          if (map.is_no_fly(c1)) continue;
-          relax(t + d, map.index(c1), b - map.energy(c, mv), self);
-        }
+        fly_on(t, cell, b, self);
       }
     }
   }
@@ -209,18 +228,14 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
     const int t = static_cast<int>(g / S) + m.t0;
     const int s = static_cast<int>(g % S);
     chain.emplace_back(t, s);
-    g = layers[static_cast<std::size_t>(t - m.t0)].parent[static_cast<std::size_t>(s)];
+    g = parent[static_cast<std::size_t>(g)];
   }
   std::reverse(chain.begin(), chain.end());
   auto cell_of = [&](int s) {
-    if (s < m.n) return s;
-    const int slot = (s - m.n) / (m.r + 1);
-    for (int c = 0; c < m.n; ++c)
-      if (m.station[static_cast<std::size_t>(c)] == slot) return c;
-    return -1;
+    return s < m.n ? s : m.station_cell[static_cast<std::size_t>((s - m.n) / (m.r + 1))];
   };
   auto battery_at = [&](int t, int s) {
-    return layers[static_cast<std::size_t>(t - m.t0)].battery[static_cast<std::size_t>(s)];
+    return battery[static_cast<std::size_t>(t - m.t0) * SZ + static_cast<std::size_t>(s)];
   };
   for (std::size_t i = 0; i < chain.size(); ++i) {
     const auto [t, s] = chain[i];
@@ -278,6 +293,7 @@ struct Context {
   std::vector<AgentModel> models;
   std::vector<FleetPath> free_paths;
   std::int64_t low_level_calls{0};
+  SearchScratch scratch;
 
   explicit Context(const FleetProblem& problem) : p(problem) {
     for (std::size_t a = 0; a < p.agents.size(); ++a) models.push_back(make_model(p, a));
@@ -298,7 +314,7 @@ struct Context {
     for (std::size_t i = 1; i < exact.steps.size(); ++i) bound += m.dmax;
     bound += static_cast<int>(exact.steps.size()) * (m.r + 1) + 1;
     ++low_level_calls;
-    return search(m, {}, {}, bound);
+    return search(m, {}, {}, bound, scratch);
   }
 
   FleetPath plan(std::size_t a, const std::vector<PadConstraint>& cons,
@@ -313,7 +329,7 @@ struct Context {
     const int slack =
         p.horizon_slack_ticks > 0 ? p.horizon_slack_ticks : 4 * free_ticks + 4 * m.r + 64;
     ++low_level_calls;
-    return search(m, cons, full_from, latest + slack);
+    return search(m, cons, full_from, latest + slack, scratch);
   }
 };
 
