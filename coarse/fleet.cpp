@@ -409,6 +409,27 @@ int last_shared_tick(const FleetProblem& p, const std::vector<FleetPath>& paths,
   return end == kForever ? conflict.tick : end - 1;
 }
 
+/// In a 1-pad conflict of two UAVs, the one that has landed on the cell (its destination,
+/// held for ever) while the other holds it at the conflict's tick; −1 when there is none or
+/// both have.
+int landed_agent(const FleetProblem& p, const std::vector<FleetPath>& paths,
+                 const PadConflict& conflict) {
+  if (conflict.agents.size() != 2 || p.pads[static_cast<std::size_t>(conflict.cell)] != 1)
+    return -1;
+  int landed = -1, count = 0;
+  for (int a : conflict.agents) {
+    const FleetPath& f = paths[static_cast<std::size_t>(a)];
+    const MacroMap& map = p.agents[static_cast<std::size_t>(a)].map;
+    if (map.index(map.destination()) != conflict.cell || f.stops.empty()) continue;
+    const FleetStop& last = f.stops.back();
+    if (last.hold_to == kForever && last.hold_from <= conflict.tick) {
+      landed = a;
+      ++count;
+    }
+  }
+  return count == 1 ? landed : -1;
+}
+
 void check_problem(const FleetProblem& p) {
   if (p.agents.empty()) throw std::invalid_argument("coarse::solve_fleet: an empty fleet");
   if (!(p.tick_s > 0.0) || !std::isfinite(p.tick_s))
@@ -497,16 +518,25 @@ FleetResult solve_fleet(const FleetProblem& p) {
     }
     res.lower_bound_ticks.push_back(f.arrival_tick);
   }
-  // 2. CBS: nodes hold one re-planned path and the constraint that caused it.
+  // 2. CBS: nodes hold one re-planned path and the constraint that caused it: the pad at one
+  // tick, the pad from a tick on for ever (a landed UAV's destination, below), or none (a
+  // bypass: the same constraints as the parent with a path of equal cost and fewer conflicts).
+  enum class Kind : std::uint8_t { tick, for_ever, bypass };
   struct Node {
     int parent;
     int agent;
+    Kind kind;
     PadConstraint constraint;
     FleetPath path;
     int cost;
+    int overloads;
   };
   std::vector<Node> nodes;
-  nodes.push_back({-1, -1, {}, {}, cost_of(p, ctx.free_paths)});
+  {
+    int overloads = 0;
+    (void)find_conflict(p, ctx.free_paths, &overloads);
+    nodes.push_back({-1, -1, Kind::bypass, {}, {}, cost_of(p, ctx.free_paths), overloads});
+  }
   auto paths_of = [&](int id) {
     std::vector<FleetPath> out = ctx.free_paths;
     std::vector<std::uint8_t> set(k, 0);
@@ -520,21 +550,24 @@ FleetResult solve_fleet(const FleetProblem& p) {
     }
     return out;
   };
-  auto constraints_of = [&](int id, int agent) {
+  auto constraints_of = [&](int id, int agent, std::vector<int>& full_from) {
     std::vector<PadConstraint> out;
+    full_from.clear();
     for (int n = id; n > 0; n = nodes[static_cast<std::size_t>(n)].parent) {
       const Node& nd = nodes[static_cast<std::size_t>(n)];
-      if (nd.agent == agent) out.push_back(nd.constraint);
+      if (nd.agent != agent) continue;
+      if (nd.kind == Kind::tick) out.push_back(nd.constraint);
+      if (nd.kind == Kind::for_ever) {
+        if (full_from.empty()) full_from.assign(p.pads.size(), kForever);
+        int& f = full_from[static_cast<std::size_t>(nd.constraint.cell)];
+        f = std::min(f, nd.constraint.tick);
+      }
     }
     return out;
   };
   using Entry = std::tuple<int, int, int>;  // cost, overloads, node: least first
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  {
-    int overloads = 0;
-    (void)find_conflict(p, ctx.free_paths, &overloads);
-    open.emplace(nodes[0].cost, overloads, 0);
-  }
+  open.emplace(nodes[0].cost, nodes[0].overloads, 0);
   int solution = -1;
   while (!open.empty()) {
     if (res.stats.cbs_nodes >= p.max_nodes) break;
@@ -548,27 +581,56 @@ FleetResult solve_fleet(const FleetProblem& p) {
       break;
     }
     conflict.tick = last_shared_tick(p, paths, conflict);
+    const int landed = landed_agent(p, paths, conflict);
+    const PadConstraint added{conflict.cell, conflict.tick};
+    const int parent_cost = nodes[static_cast<std::size_t>(id)].cost;
+    const int parent_overloads = nodes[static_cast<std::size_t>(id)].overloads;
+    const std::size_t first_child = nodes.size();
+    int bypass = -1;
+    std::vector<int> full_from;
     for (int a : conflict.agents) {
-      std::vector<PadConstraint> cons = constraints_of(id, a);
-      const PadConstraint added{conflict.cell, conflict.tick};
-      cons.push_back(added);
-      FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, {});
+      // With a landed UAV in a 1-pad conflict the other child forbids the pad for ever from
+      // the tick: if the landed UAV holds it then, it holds it for ever (target reasoning).
+      const Kind kind = landed >= 0 && a != landed ? Kind::for_ever : Kind::tick;
+      std::vector<PadConstraint> cons = constraints_of(id, a, full_from);
+      if (kind == Kind::tick) {
+        cons.push_back(added);
+      } else {
+        if (full_from.empty()) full_from.assign(p.pads.size(), kForever);
+        int& f = full_from[static_cast<std::size_t>(added.cell)];
+        f = std::min(f, added.tick);
+      }
+      FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, full_from);
       if (!f.feasible) continue;
       std::vector<FleetPath> child = paths;
       child[static_cast<std::size_t>(a)] = f;
       int overloads = 0;
       (void)find_conflict(p, child, &overloads);
-      nodes.push_back({id, a, added, std::move(f), cost_of(p, child)});
+      const int cost = cost_of(p, child);
       ++res.stats.cbs_generated;
-      open.emplace(nodes.back().cost, overloads, static_cast<int>(nodes.size()) - 1);
+      // Bypass (Boyarski et al., IJCAI 2015): a child path that costs the UAV nothing and
+      // removes conflicts also satisfies the parent's constraints; take it instead of branching.
+      if (bypass < 0 && cost == parent_cost && overloads < parent_overloads) {
+        bypass = static_cast<int>(nodes.size());
+        nodes.push_back({id, a, Kind::bypass, {}, std::move(f), cost, overloads});
+        break;
+      }
+      nodes.push_back({id, a, kind, added, std::move(f), cost, overloads});
     }
+    if (bypass >= 0) {
+      ++res.stats.bypasses;
+      open.emplace(parent_cost, nodes.back().overloads, bypass);
+      continue;
+    }
+    for (std::size_t c = first_child; c < nodes.size(); ++c)
+      open.emplace(nodes[c].cost, nodes[c].overloads, static_cast<int>(c));
   }
   res.stats.low_level_calls = ctx.low_level_calls;
   if (solution >= 0) {
     res.paths = paths_of(solution);
     res.stats.optimal = true;
     for (int n = solution; n > 0; n = nodes[static_cast<std::size_t>(n)].parent)
-      ++res.stats.conflicts_resolved;
+      if (nodes[static_cast<std::size_t>(n)].kind != Kind::bypass) ++res.stats.conflicts_resolved;
   } else if (open.empty()) {
     // CBS explored every node: no schedule exists in the model.
     res.reason =

@@ -83,7 +83,8 @@ struct FleetStats {
   std::int64_t cbs_nodes{0};  ///< expanded
   std::int64_t cbs_generated{0};
   std::int64_t low_level_calls{0};
-  int conflicts_resolved{0};  ///< branchings on the way to the answer
+  int conflicts_resolved{0};  ///< branchings on the way to the answer (bypasses not counted)
+  std::int64_t bypasses{0};   ///< expansions that adopted a child's path instead of branching
   bool optimal{false};        ///< CBS finished: optimal for the model
   bool fallback{false};       ///< prioritized planning after the node limit
 };
