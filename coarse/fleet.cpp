@@ -430,6 +430,36 @@ int landed_agent(const FleetProblem& p, const std::vector<FleetPath>& paths,
   return count == 1 ? landed : -1;
 }
 
+/// Every overloaded (cell, instant a hold begins), as find_conflict reports the first: earliest
+/// first, then by cell.
+std::vector<PadConflict> all_conflicts(const FleetProblem& p, const std::vector<FleetPath>& paths) {
+  std::vector<PadConflict> out;
+  const auto by = holds_by_cell(p, paths);
+  for (std::size_t c = 0; c < by.size(); ++c) {
+    const auto& hs = by[c];
+    const int cap = p.pads[c];
+    if (static_cast<int>(hs.size()) <= cap) continue;
+    for (const Hold& h : hs) {
+      std::vector<int> at;
+      for (const Hold& o : hs)
+        if (o.from <= h.from && h.from < o.to) at.push_back(o.agent);
+      if (static_cast<int>(at.size()) <= cap) continue;
+      std::sort(at.begin(), at.end());
+      at.resize(static_cast<std::size_t>(cap) + 1);
+      out.push_back({true, static_cast<int>(c), h.from, at});
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const PadConflict& x, const PadConflict& y) {
+    return std::tie(x.tick, x.cell, x.agents) < std::tie(y.tick, y.cell, y.agents);
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const PadConflict& x, const PadConflict& y) {
+                          return x.tick == y.tick && x.cell == y.cell && x.agents == y.agents;
+                        }),
+            out.end());
+  return out;
+}
+
 void check_problem(const FleetProblem& p) {
   if (p.agents.empty()) throw std::invalid_argument("coarse::solve_fleet: an empty fleet");
   if (!(p.tick_s > 0.0) || !std::isfinite(p.tick_s))
@@ -575,55 +605,88 @@ FleetResult solve_fleet(const FleetProblem& p) {
     open.pop();
     ++res.stats.cbs_nodes;
     const std::vector<FleetPath> paths = paths_of(id);
-    PadConflict conflict = find_conflict(p, paths, nullptr);
-    if (!conflict.found) {
+    const std::vector<PadConflict> conflicts = all_conflicts(p, paths);
+    if (conflicts.empty()) {
       solution = id;
       break;
     }
-    conflict.tick = last_shared_tick(p, paths, conflict);
-    const int landed = landed_agent(p, paths, conflict);
-    const PadConstraint added{conflict.cell, conflict.tick};
     const int parent_cost = nodes[static_cast<std::size_t>(id)].cost;
     const int parent_overloads = nodes[static_cast<std::size_t>(id)].overloads;
-    const std::size_t first_child = nodes.size();
-    int bypass = -1;
-    std::vector<int> full_from;
-    for (int a : conflict.agents) {
-      // With a landed UAV in a 1-pad conflict the other child forbids the pad for ever from
-      // the tick: if the landed UAV holds it then, it holds it for ever (target reasoning).
-      const Kind kind = landed >= 0 && a != landed ? Kind::for_ever : Kind::tick;
-      std::vector<PadConstraint> cons = constraints_of(id, a, full_from);
-      if (kind == Kind::tick) {
-        cons.push_back(added);
-      } else {
-        if (full_from.empty()) full_from.assign(p.pads.size(), kForever);
-        int& f = full_from[static_cast<std::size_t>(added.cell)];
-        f = std::min(f, added.tick);
+    // The children of one conflict: per UAV of it, its path under one more constraint.
+    struct Child {
+      int agent;
+      Kind kind;
+      PadConstraint constraint;
+      FleetPath path;
+      int cost, overloads;
+    };
+    auto children_of = [&](PadConflict conflict, bool& all_dearer, int& bypass) {
+      conflict.tick = last_shared_tick(p, paths, conflict);
+      const int landed = landed_agent(p, paths, conflict);
+      const PadConstraint added{conflict.cell, conflict.tick};
+      std::vector<Child> out;
+      std::vector<int> full_from;
+      all_dearer = true;
+      bypass = -1;
+      for (int a : conflict.agents) {
+        // With a landed UAV in a 1-pad conflict the other child forbids the pad for ever from
+        // the tick: if the landed UAV holds it then, it holds it for ever (target reasoning).
+        const Kind kind = landed >= 0 && a != landed ? Kind::for_ever : Kind::tick;
+        std::vector<PadConstraint> cons = constraints_of(id, a, full_from);
+        if (kind == Kind::tick) {
+          cons.push_back(added);
+        } else {
+          if (full_from.empty()) full_from.assign(p.pads.size(), kForever);
+          int& f = full_from[static_cast<std::size_t>(added.cell)];
+          f = std::min(f, added.tick);
+        }
+        FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, full_from);
+        if (!f.feasible) continue;  // an infeasible child is dearer than any
+        std::vector<FleetPath> child = paths;
+        child[static_cast<std::size_t>(a)] = f;
+        int overloads = 0;
+        (void)find_conflict(p, child, &overloads);
+        const int cost = cost_of(p, child);
+        all_dearer = all_dearer && cost > parent_cost;
+        out.push_back({a, kind, added, std::move(f), cost, overloads});
+        // Bypass (Boyarski et al., IJCAI 2015): a child path that costs nothing more and
+        // removes conflicts also satisfies the parent's constraints; take it, do not branch.
+        if (cost == parent_cost && overloads < parent_overloads) {
+          bypass = static_cast<int>(out.size()) - 1;
+          break;
+        }
       }
-      FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, full_from);
-      if (!f.feasible) continue;
-      std::vector<FleetPath> child = paths;
-      child[static_cast<std::size_t>(a)] = f;
-      int overloads = 0;
-      (void)find_conflict(p, child, &overloads);
-      const int cost = cost_of(p, child);
-      ++res.stats.cbs_generated;
-      // Bypass (Boyarski et al., IJCAI 2015): a child path that costs the UAV nothing and
-      // removes conflicts also satisfies the parent's constraints; take it instead of branching.
-      if (bypass < 0 && cost == parent_cost && overloads < parent_overloads) {
-        bypass = static_cast<int>(nodes.size());
-        nodes.push_back({id, a, Kind::bypass, {}, std::move(f), cost, overloads});
+      return out;
+    };
+    // Conflict choice (Boyarski et al. 2015, ICBS): among the first kClassified conflicts, the
+    // first cardinal one (every child costs more: the parent's cost cannot be met); else the
+    // first one. Any conflict gives a complete split, so the choice keeps optimality.
+    constexpr std::size_t kClassified = 4;
+    std::vector<Child> chosen;
+    int bypass = -1;
+    for (std::size_t ci = 0; ci < std::min(conflicts.size(), kClassified); ++ci) {
+      bool cardinal = false;
+      std::vector<Child> kids = children_of(conflicts[ci], cardinal, bypass);
+      if (bypass >= 0) {
+        chosen = std::move(kids);
         break;
       }
-      nodes.push_back({id, a, kind, added, std::move(f), cost, overloads});
+      if (ci == 0 || cardinal) chosen = std::move(kids);
+      if (cardinal) break;
     }
     if (bypass >= 0) {
+      Child& c = chosen[static_cast<std::size_t>(bypass)];
+      nodes.push_back({id, c.agent, Kind::bypass, {}, std::move(c.path), c.cost, c.overloads});
       ++res.stats.bypasses;
-      open.emplace(parent_cost, nodes.back().overloads, bypass);
+      ++res.stats.cbs_generated;
+      open.emplace(c.cost, c.overloads, static_cast<int>(nodes.size()) - 1);
       continue;
     }
-    for (std::size_t c = first_child; c < nodes.size(); ++c)
-      open.emplace(nodes[c].cost, nodes[c].overloads, static_cast<int>(c));
+    for (Child& c : chosen) {
+      nodes.push_back({id, c.agent, c.kind, c.constraint, std::move(c.path), c.cost, c.overloads});
+      ++res.stats.cbs_generated;
+      open.emplace(c.cost, c.overloads, static_cast<int>(nodes.size()) - 1);
+    }
   }
   res.stats.low_level_calls = ctx.low_level_calls;
   if (solution >= 0) {
