@@ -321,6 +321,47 @@ TEST(CoarseFleet, CorridorWithOneStationAgainstBruteForce) {
   EXPECT_EQ(brute_force(p), 22);
 }
 
+TEST(CoarseFleet, ALongOverlapIsResolvedByOneBranching) {
+  // Recharges of 6 ticks at the one pad of (0,3): A holds it [3, 9) and B, alone, [4, 10).
+  // B after A (B waits 5 ticks on its start pad) is optimal: 12 + 19 = 31. CBS branches on the
+  // last tick of the overlap, so "B does not hold the pad at tick 8" moves B's hold past A's at
+  // once (per-tick branching needed a node per tick of the overlap).
+  FleetProblem p = two_on_a_corridor();
+  for (FleetAgent& a : p.agents) a.map.set_recharge_s(360.0);
+  const FleetResult r = solve_fleet(p);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(r.lower_bound_ticks, (std::vector<int>{12, 14}));
+  EXPECT_EQ(r.sum_ticks, 31);
+  EXPECT_EQ(brute_force(p), 31);
+  EXPECT_TRUE(r.stats.optimal);
+  EXPECT_LE(r.stats.cbs_nodes, 3);
+  EXPECT_FALSE(first_pad_conflict(p, r.paths).found);
+}
+
+TEST(CoarseFleet, ALandedUavsPadIsForbiddenForEverInOneChild) {
+  // A lands at (0,3) after 3 moves and keeps its pad for ever; B must recharge there (2 ticks,
+  // from tick 4). A waits on its start pad until B has left: A 6 + B 10 = 16. Target reasoning:
+  // the child "B never holds (0,3) from tick 5 on" has no schedule, the other lands A at 6.
+  const std::vector<Cell> ps{{0, 3}};
+  FleetProblem p;
+  p.agents.push_back({make_map(2, 7, {0, 0}, {0, 3}, ps, 120.0), 0.0});
+  p.agents.push_back({make_map(2, 7, {1, 0}, {1, 6}, ps, 120.0), 0.0});
+  p.pads.assign(14, 0);
+  for (Cell c : std::vector<Cell>{{0, 3}, {0, 0}, {1, 0}, {1, 6}})
+    p.pads[static_cast<std::size_t>(c.row * 7 + c.col)] = 1;
+  p.tick_s = kTick;
+  p.hover_energy_per_s = kHoverPerS;
+  const FleetResult r = solve_fleet(p);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(r.lower_bound_ticks, (std::vector<int>{3, 10}));
+  EXPECT_EQ(r.paths[0].arrival_tick, 6);
+  EXPECT_EQ(r.sum_ticks, 16);
+  EXPECT_EQ(brute_force(p), 16);
+  EXPECT_TRUE(r.stats.optimal);
+  EXPECT_LE(r.stats.cbs_nodes, 2);
+  EXPECT_FALSE(first_pad_conflict(p, r.paths).found);
+}
+
 #ifdef UAVPLAN_FLEET_THREE_UAVS
 TEST(CoarseFleet, CbsMatchesBruteForceOnThreeUavsOf20x20) {
   const int with_conflicts = compare_with_brute_force(3, 4, 7);
