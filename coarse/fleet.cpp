@@ -693,7 +693,7 @@ FleetResult solve_fleet(const FleetProblem& p) {
     res.paths = paths_of(solution);
     res.stats.optimal = true;
     for (int n = solution; n > 0; n = nodes[static_cast<std::size_t>(n)].parent)
-      if (nodes[static_cast<std::size_t>(n)].kind != Kind::bypass) ++res.stats.conflicts_resolved;
+      ++res.stats.conflicts_resolved;
   } else if (open.empty()) {
     // CBS explored every node: no schedule exists in the model.
     res.reason =

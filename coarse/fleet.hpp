@@ -10,14 +10,22 @@
 //    is 1). It holds the pad from the tick it takes it to the tick it leaves: [from, to).
 //  - on its destination it lands and holds that pad for ever ([arrival, ∞)).
 //  - at every tick, the holds of a cell never outnumber its pads.
-// Objective: least sum of arrival ticks (or least makespan). CBS branches on the first
-// overloaded (cell, tick): for pads + 1 of the UAVs holding then, one child each forbids that
-// UAV to hold the cell's pad during that tick — complete and optimal for this model. The low
-// level is a label-setting search over the time-expanded (cell, mode) graph keeping, per tick
-// and state, the fullest battery (exact: every transition is monotone in the battery). With a
-// node limit reached, the search falls back to prioritized planning (UAVs in the order of their
-// single-UAV optima, each around the pads the earlier ones hold), which is sound but neither
-// complete nor optimal; the result says so.
+// Objective: least sum of arrival ticks (or least makespan). CBS branches on an overloaded
+// (cell, tick): for pads + 1 of the UAVs holding then, one child each forbids that UAV to hold
+// the cell's pad during that tick — complete and optimal for this model whichever overloaded
+// (cell, tick) is taken. The tick taken is the last one of the run, from an overload's first
+// tick, during which all those UAVs keep holding the cell (a UAV pushed out of it then skips
+// the whole overlap at once); in a 1-pad conflict with a UAV landed there (its destination,
+// held for ever) the other UAV's child forbids the pad from that tick on for ever (if the
+// landed UAV holds it then, it holds it for ever: target reasoning, Li et al., ICAPS 2020).
+// The conflict is the first cardinal one (every child dearer) of the first four, else the
+// first; a child of equal cost with fewer overloads replaces its parent's path instead of
+// branching (bypass, Boyarski et al., IJCAI 2015). The low level is a label-setting search
+// over the time-expanded (cell, mode) graph keeping, per tick and state, the fullest battery
+// (exact: every transition is monotone in the battery). With a node limit reached, the search
+// falls back to prioritized planning (UAVs in the order of their single-UAV optima, each
+// around the pads the earlier ones hold), which is sound but neither complete nor optimal; the
+// result says so.
 //
 // Leaf module: plain C++20. Units: seconds, ticks, full batteries.
 #pragma once
@@ -80,13 +88,13 @@ struct FleetPath {
 };
 
 struct FleetStats {
-  std::int64_t cbs_nodes{0};  ///< expanded
-  std::int64_t cbs_generated{0};
-  std::int64_t low_level_calls{0};
-  int conflicts_resolved{0};  ///< branchings on the way to the answer (bypasses not counted)
-  std::int64_t bypasses{0};   ///< expansions that adopted a child's path instead of branching
-  bool optimal{false};        ///< CBS finished: optimal for the model
-  bool fallback{false};       ///< prioritized planning after the node limit
+  std::int64_t cbs_nodes{0};        ///< expanded (a bypass counts as a new node)
+  std::int64_t cbs_generated{0};    ///< added to the search tree (children and bypasses)
+  std::int64_t low_level_calls{0};  ///< single-UAV searches, with those that classify conflicts
+  int conflicts_resolved{0};        ///< branchings and bypasses on the way to the answer
+  std::int64_t bypasses{0};         ///< expansions that adopted a child's path instead of branching
+  bool optimal{false};              ///< CBS finished: optimal for the model
+  bool fallback{false};             ///< prioritized planning after the node limit
 };
 
 struct FleetResult {
