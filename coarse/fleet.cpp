@@ -110,7 +110,8 @@ struct SearchScratch {
 /// a fixed order (air states by cell, then pad states by cell and progress) so that ties keep
 /// the first label.
 FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constraints,
-                 const std::vector<int>& full_from, int horizon, SearchScratch& scratch) {
+                 const std::vector<int>& full_from, int horizon, SearchScratch& scratch,
+                 const std::vector<AirConstraint>& air = {}) {
   const MacroMap& map = *m.map;
   const int S = m.states();
   const auto SZ = static_cast<std::size_t>(S);
@@ -130,6 +131,12 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
   }
   auto full = [&](int cell) {
     return full_from.empty() ? kForever : full_from[static_cast<std::size_t>(cell)];
+  };
+  // Air constraints (fed back by the fine level): no air state at (cell, tick), no departure.
+  auto airborne_banned = [&](int cell, int t) {
+    for (const AirConstraint& a : air)
+      if (a.cell == cell && a.from_tick <= t && t < a.to_tick) return true;
+    return false;
   };
   const int dest = map.index(map.destination());
   const bool dest_ever = full(dest) == kForever;
@@ -152,6 +159,7 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
   };
   auto relax = [&](int t, int s, double b, std::int64_t from) {
     if (t > horizon || b < floor_b) return;
+    if (s < m.n && !air.empty() && airborne_banned(s, t)) return;
     const auto i = static_cast<std::size_t>(t - m.t0);
     alive = std::max(alive, i);
     const std::size_t g = i * SZ + static_cast<std::size_t>(s);
@@ -213,6 +221,7 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
           const int p1 = std::min(p + 1, m.r);
           relax(t + 1, m.pad(cell, p1), p1 >= m.r ? 1.0 : b, self);
         }
+        if (!air.empty() && airborne_banned(cell, t)) continue;  // may not take off now
         fly_on(t, cell, b, self);
       }
     }
@@ -314,7 +323,28 @@ struct Context {
     for (std::size_t i = 1; i < exact.steps.size(); ++i) bound += m.dmax;
     bound += static_cast<int>(exact.steps.size()) * (m.r + 1) + 1;
     ++low_level_calls;
-    return search(m, {}, {}, bound, scratch);
+    FleetPath f = search(m, {}, {}, bound, scratch);
+    const std::vector<AirConstraint>& air = air_of(a);
+    if (!f.feasible || air.empty()) return f;
+    // With air constraints it may have to wait: the horizon of plan() from this free duration.
+    ++low_level_calls;
+    FleetPath c = search(m, std::vector<PadConstraint>{}, std::vector<int>{},
+                         air_horizon(a, m.t0, f.arrival_tick - m.t0), scratch, air);
+    if (!c.feasible) c.reason = "no schedule around the air constraints the fine level fed back";
+    return c;
+  }
+
+  const std::vector<AirConstraint>& air_of(std::size_t a) const {
+    static const std::vector<AirConstraint> none;
+    return p.air.empty() ? none : p.air[a];
+  }
+
+  /// The horizon of a search whose constraints end by `latest`: latest plus the slack.
+  int air_horizon(std::size_t a, int latest, int free_ticks) const {
+    for (const AirConstraint& c : air_of(a)) latest = std::max(latest, c.to_tick);
+    const int r = models[a].r;
+    return latest +
+           (p.horizon_slack_ticks > 0 ? p.horizon_slack_ticks : 4 * free_ticks + 4 * r + 64);
   }
 
   FleetPath plan(std::size_t a, const std::vector<PadConstraint>& cons,
@@ -326,10 +356,8 @@ struct Context {
     for (int f : full_from)
       if (f != kForever) latest = std::max(latest, f);
     const int free_ticks = free_paths[a].arrival_tick - m.t0;
-    const int slack =
-        p.horizon_slack_ticks > 0 ? p.horizon_slack_ticks : 4 * free_ticks + 4 * m.r + 64;
     ++low_level_calls;
-    return search(m, cons, full_from, latest + slack, scratch);
+    return search(m, cons, full_from, air_horizon(a, latest, free_ticks), scratch, air_of(a));
   }
 };
 
@@ -473,6 +501,8 @@ void check_problem(const FleetProblem& p) {
   }
   if (static_cast<int>(p.pads.size()) != n)
     throw std::invalid_argument("coarse::solve_fleet: one pad count per cell expected");
+  if (!p.air.empty() && p.air.size() != p.agents.size())
+    throw std::invalid_argument("coarse::solve_fleet: air constraints: one list per UAV expected");
   for (const FleetAgent& a : p.agents) {
     for (Cell c : {a.map.start(), a.map.destination()}) {
       if (p.pads[static_cast<std::size_t>(a.map.index(c))] < 1)
