@@ -6,7 +6,6 @@
 #include <queue>
 #include <stdexcept>
 #include <tuple>
-#include <unordered_set>
 
 #include "coarse/exact.hpp"
 
@@ -51,7 +50,10 @@ struct AgentModel {
   double hover{0.0};         ///< battery per tick of hover
   std::vector<int> station;  ///< per cell: station slot or -1 (pads > 0, a station of this map)
   int stations{0};
-  std::vector<int> move_ticks;  ///< per (cell, move)
+  std::vector<int> station_cell;  ///< per station slot: its cell
+  std::vector<int> move_ticks;    ///< per (cell, move); 0 = closed
+  std::vector<int> next;          ///< per (cell, move): the cell reached, −1 = closed or no-fly
+  std::vector<double> energy;     ///< per (cell, move): battery the move costs
   int states() const { return n + stations * (r + 1); }
   int air(int cell) const { return cell; }
   int pad(int cell, int p) const {
@@ -73,51 +75,62 @@ AgentModel make_model(const FleetProblem& p, std::size_t agent) {
     const Cell c = a.map.cell(i);
     if (i != dest && a.map.is_power_station(c) && p.pads[static_cast<std::size_t>(i)] > 0) {
       m.station[static_cast<std::size_t>(i)] = m.stations++;
+      m.station_cell.push_back(i);
     }
   }
-  m.move_ticks.assign(static_cast<std::size_t>(m.n) * kNumMoves, 0);
+  const auto slots = static_cast<std::size_t>(m.n) * kNumMoves;
+  m.move_ticks.assign(slots, 0);
+  m.next.assign(slots, -1);
+  m.energy.assign(slots, 0.0);
   for (int i = 0; i < m.n; ++i) {
     for (Move mv : kAllMoves) {
       const Cell c = a.map.cell(i);
       if (!a.map.open(c, mv)) continue;
       const int d = std::max(1, to_ticks(a.map.time_s(c, mv), p.tick_s));
-      m.move_ticks[static_cast<std::size_t>(i) * kNumMoves + static_cast<std::size_t>(mv)] = d;
+      const std::size_t k = static_cast<std::size_t>(i) * kNumMoves + static_cast<std::size_t>(mv);
+      m.move_ticks[k] = d;
       m.dmax = std::max(m.dmax, d);
+      const Cell c1 = neighbour(c, mv);
+      if (a.map.is_no_fly(c1)) continue;
+      m.next[k] = a.map.index(c1);
+      m.energy[k] = a.map.energy(c, mv);
     }
   }
   return m;
 }
 
-std::int64_t key(int cell, int tick) {
-  return (static_cast<std::int64_t>(cell) << 32) | static_cast<std::uint32_t>(tick);
-}
-
-/// One tick of the time-expanded graph: the fullest battery per state and where it came from.
-struct Layer {
-  std::vector<double> battery;
-  std::vector<std::int64_t> parent;  ///< tick · states + state, −1 at the origin
+/// The low level's arrays, kept from call to call (their memory is reused, not their values).
+struct SearchScratch {
+  std::vector<double> battery;       ///< per (tick − t0, state): the fullest battery, kNone
+  std::vector<std::int64_t> parent;  ///< per (tick − t0, state): tick · states + state, −1
 };
 
-/// The time-expanded label search (module comment); horizon = last tick looked at.
+/// The time-expanded label search (module comment); horizon = last tick looked at. Layers are
+/// flat arrays (tick − t0) · states + state, grown as ticks are reached; the relaxations run in
+/// a fixed order (air states by cell, then pad states by cell and progress) so that ties keep
+/// the first label.
 FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constraints,
-                 const std::vector<int>& full_from, int horizon,
+                 const std::vector<int>& full_from, int horizon, SearchScratch& scratch,
                  const std::vector<AirConstraint>& air = {}) {
   const MacroMap& map = *m.map;
   const int S = m.states();
+  const auto SZ = static_cast<std::size_t>(S);
   const double floor_b = map.min_battery() - kBatteryTol;
-  std::unordered_set<std::int64_t> blocked;
+  const int span = std::max(0, horizon - m.t0 + 1);  // ticks t0 … horizon
+  // Per station slot and tick: the pad may not be held during [t, t + 1).
+  std::vector<std::uint8_t> blocked(
+      static_cast<std::size_t>(m.stations) * static_cast<std::size_t>(span), 0);
   std::vector<int> last_blocked(static_cast<std::size_t>(m.n), -1);
   for (const PadConstraint& c : constraints) {
-    blocked.insert(key(c.cell, c.tick));
     int& lb = last_blocked[static_cast<std::size_t>(c.cell)];
     lb = std::max(lb, c.tick);
+    const int slot = m.station[static_cast<std::size_t>(c.cell)];
+    if (slot >= 0 && c.tick >= m.t0 && c.tick <= horizon)
+      blocked[static_cast<std::size_t>(slot) * static_cast<std::size_t>(span) +
+              static_cast<std::size_t>(c.tick - m.t0)] = 1;
   }
   auto full = [&](int cell) {
     return full_from.empty() ? kForever : full_from[static_cast<std::size_t>(cell)];
-  };
-  // Staying on cell's pad during [t, t + 1).
-  auto may_hold = [&](int cell, int t) {
-    return t < full(cell) && blocked.count(key(cell, t)) == 0;
   };
   // Air constraints (fed back by the fine level): no air state at (cell, tick), no departure.
   auto airborne_banned = [&](int cell, int t) {
@@ -129,22 +142,39 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
   const bool dest_ever = full(dest) == kForever;
   const int start = map.index(map.start());
 
-  std::vector<Layer> layers;
-  auto layer = [&](int t) -> Layer& {
-    const auto i = static_cast<std::size_t>(t - m.t0);
-    while (layers.size() <= i) {
-      layers.push_back({std::vector<double>(static_cast<std::size_t>(S), kNone),
-                        std::vector<std::int64_t>(static_cast<std::size_t>(S), -1)});
-    }
-    return layers[i];
+  std::vector<double>& battery = scratch.battery;
+  std::vector<std::int64_t>& parent = scratch.parent;
+  battery.clear();
+  parent.clear();
+  // Layers are allocated up to the farthest tick a relaxation from the current tick can reach;
+  // `alive` is the last layer a relaxation reached (beyond it nothing is alive).
+  std::size_t allocated = 0;
+  std::size_t alive = 0;
+  auto allocate = [&](std::size_t layers) {
+    layers = std::min(layers, static_cast<std::size_t>(span));
+    if (layers <= allocated) return;
+    allocated = layers;
+    battery.resize(allocated * SZ, kNone);
+    parent.resize(allocated * SZ, -1);
   };
   auto relax = [&](int t, int s, double b, std::int64_t from) {
     if (t > horizon || b < floor_b) return;
     if (s < m.n && !air.empty() && airborne_banned(s, t)) return;
-    Layer& l = layer(t);
-    if (b > l.battery[static_cast<std::size_t>(s)] + kBatteryTol) {
-      l.battery[static_cast<std::size_t>(s)] = b;
-      l.parent[static_cast<std::size_t>(s)] = from;
+    const auto i = static_cast<std::size_t>(t - m.t0);
+    alive = std::max(alive, i);
+    const std::size_t g = i * SZ + static_cast<std::size_t>(s);
+    if (b > battery[g] + kBatteryTol) {
+      battery[g] = b;
+      parent[g] = from;
+    }
+  };
+  // Hover a tick and every open move, from `cell` with battery b at tick t.
+  auto fly_on = [&](int t, int cell, double b, std::int64_t self) {
+    relax(t + 1, cell, b - m.hover, self);
+    const std::size_t k0 = static_cast<std::size_t>(cell) * kNumMoves;
+    for (std::size_t k = k0; k < k0 + kNumMoves; ++k) {
+      if (m.next[k] < 0) continue;
+      relax(t + m.move_ticks[k], m.next[k], b - m.energy[k], self);
     }
   };
   // 1. The start: on its pad (charged) at the departure tick.
@@ -153,15 +183,19 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
     out.reason = "its start " + to_string(map.start()) + " has no pad";
     return out;
   }
+  allocate(1);
   relax(m.t0, m.pad(start, m.r), 1.0, -1);
   std::int64_t found = -1;
   for (int t = m.t0; t <= horizon && found < 0; ++t) {
-    if (static_cast<std::size_t>(t - m.t0) >= layers.size()) break;  // nothing alive any more
+    const auto i = static_cast<std::size_t>(t - m.t0);
+    if (i > alive) break;  // nothing alive any more
+    allocate(i + static_cast<std::size_t>(m.dmax) + 2);
+    const std::int64_t base = static_cast<std::int64_t>(i) * S;
     // 2. Air states first: they may take a pad within the same tick.
-    for (int cell = 0; cell < m.n && found < 0; ++cell) {
-      const double b = layer(t).battery[static_cast<std::size_t>(cell)];
+    for (int cell = 0; cell < m.n; ++cell) {
+      const double b = battery[i * SZ + static_cast<std::size_t>(cell)];
       if (b == kNone) continue;
-      const std::int64_t self = static_cast<std::int64_t>(t - m.t0) * S + cell;
+      const std::int64_t self = base + cell;
       if (cell == dest && dest_ever && t > last_blocked[static_cast<std::size_t>(dest)]) {
         found = self;  // 3. The first tick the destination is reached and landable: optimal.
         break;
@@ -169,41 +203,26 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
       if (m.station[static_cast<std::size_t>(cell)] >= 0) {
         relax(t, m.pad(cell, 0), m.r == 0 ? 1.0 : b, self);
       }
-      relax(t + 1, cell, b - m.hover, self);
-      const Cell c = map.cell(cell);
-      for (Move mv : kAllMoves) {
-        const int d =
-            m.move_ticks[static_cast<std::size_t>(cell) * kNumMoves + static_cast<std::size_t>(mv)];
-        if (d == 0) continue;
-        const Cell c1 = neighbour(c, mv);
-        if (map.is_no_fly(c1)) continue;
-        relax(t + d, map.index(c1), b - map.energy(c, mv), self);
-      }
+      fly_on(t, cell, b, self);
     }
     if (found >= 0) break;
     // 4. Pad states: stay (free; charged after r ticks), leave to hover, or fly on.
-    for (int cell = 0; cell < m.n; ++cell) {
-      if (m.station[static_cast<std::size_t>(cell)] < 0) continue;
+    for (int slot = 0; slot < m.stations; ++slot) {
+      const int cell = m.station_cell[static_cast<std::size_t>(slot)];
+      const bool may_hold =
+          t < full(cell) &&
+          blocked[static_cast<std::size_t>(slot) * static_cast<std::size_t>(span) + i] == 0;
       for (int p = 0; p <= m.r; ++p) {
         const int s = m.pad(cell, p);
-        const double b = layer(t).battery[static_cast<std::size_t>(s)];
+        const double b = battery[i * SZ + static_cast<std::size_t>(s)];
         if (b == kNone) continue;
-        const std::int64_t self = static_cast<std::int64_t>(t - m.t0) * S + s;
-        if (may_hold(cell, t)) {
+        const std::int64_t self = base + s;
+        if (may_hold) {
           const int p1 = std::min(p + 1, m.r);
           relax(t + 1, m.pad(cell, p1), p1 >= m.r ? 1.0 : b, self);
         }
         if (!air.empty() && airborne_banned(cell, t)) continue;  // may not take off now
-        relax(t + 1, cell, b - m.hover, self);
-        const Cell c = map.cell(cell);
-        for (Move mv : kAllMoves) {
-          const int d = m.move_ticks[static_cast<std::size_t>(cell) * kNumMoves +
-                                     static_cast<std::size_t>(mv)];
-          if (d == 0) continue;
-          const Cell c1 = neighbour(c, mv);
-          if (map.is_no_fly(c1)) continue;
-          relax(t + d, map.index(c1), b - map.energy(c, mv), self);
-        }
+        fly_on(t, cell, b, self);
       }
     }
   }
@@ -218,18 +237,14 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
     const int t = static_cast<int>(g / S) + m.t0;
     const int s = static_cast<int>(g % S);
     chain.emplace_back(t, s);
-    g = layers[static_cast<std::size_t>(t - m.t0)].parent[static_cast<std::size_t>(s)];
+    g = parent[static_cast<std::size_t>(g)];
   }
   std::reverse(chain.begin(), chain.end());
   auto cell_of = [&](int s) {
-    if (s < m.n) return s;
-    const int slot = (s - m.n) / (m.r + 1);
-    for (int c = 0; c < m.n; ++c)
-      if (m.station[static_cast<std::size_t>(c)] == slot) return c;
-    return -1;
+    return s < m.n ? s : m.station_cell[static_cast<std::size_t>((s - m.n) / (m.r + 1))];
   };
   auto battery_at = [&](int t, int s) {
-    return layers[static_cast<std::size_t>(t - m.t0)].battery[static_cast<std::size_t>(s)];
+    return battery[static_cast<std::size_t>(t - m.t0) * SZ + static_cast<std::size_t>(s)];
   };
   for (std::size_t i = 0; i < chain.size(); ++i) {
     const auto [t, s] = chain[i];
@@ -287,6 +302,7 @@ struct Context {
   std::vector<AgentModel> models;
   std::vector<FleetPath> free_paths;
   std::int64_t low_level_calls{0};
+  SearchScratch scratch;
 
   explicit Context(const FleetProblem& problem) : p(problem) {
     for (std::size_t a = 0; a < p.agents.size(); ++a) models.push_back(make_model(p, a));
@@ -307,13 +323,13 @@ struct Context {
     for (std::size_t i = 1; i < exact.steps.size(); ++i) bound += m.dmax;
     bound += static_cast<int>(exact.steps.size()) * (m.r + 1) + 1;
     ++low_level_calls;
-    FleetPath f = search(m, {}, {}, bound);
+    FleetPath f = search(m, {}, {}, bound, scratch);
     const std::vector<AirConstraint>& air = air_of(a);
     if (!f.feasible || air.empty()) return f;
     // With air constraints it may have to wait: the horizon of plan() from this free duration.
     ++low_level_calls;
     FleetPath c = search(m, std::vector<PadConstraint>{}, std::vector<int>{},
-                         air_horizon(a, m.t0, f.arrival_tick - m.t0), air);
+                         air_horizon(a, m.t0, f.arrival_tick - m.t0), scratch, air);
     if (!c.feasible) c.reason = "no schedule around the air constraints the fine level fed back";
     return c;
   }
@@ -341,7 +357,7 @@ struct Context {
       if (f != kForever) latest = std::max(latest, f);
     const int free_ticks = free_paths[a].arrival_tick - m.t0;
     ++low_level_calls;
-    return search(m, cons, full_from, air_horizon(a, latest, free_ticks), air_of(a));
+    return search(m, cons, full_from, air_horizon(a, latest, free_ticks), scratch, air_of(a));
   }
 };
 
@@ -398,6 +414,78 @@ PadConflict find_conflict(const FleetProblem& p, const std::vector<FleetPath>& p
   }
   if (count != nullptr) *count = n;
   return best;
+}
+
+/// The tick CBS branches on: the last one of the run from the first overloaded tick during which
+/// every UAV of `conflict` keeps holding the cell. Any overloaded (cell, tick) gives a complete
+/// split (in a valid schedule one of those UAVs does not hold the pad then); the last tick of
+/// the shared run makes the cheap child ("the later UAV does not hold the pad at the end of the
+/// overlap") push that UAV's hold past the whole overlap at once instead of one tick per node.
+int last_shared_tick(const FleetProblem& p, const std::vector<FleetPath>& paths,
+                     const PadConflict& conflict) {
+  // The end of the run: the earliest end of the conflicting holds that contain the tick.
+  int end = kForever;
+  for (int a : conflict.agents) {
+    const FleetPath& f = paths[static_cast<std::size_t>(a)];
+    const MacroMap& map = p.agents[static_cast<std::size_t>(a)].map;
+    for (const FleetStop& s : f.stops) {
+      if (s.hold_from >= 0 && s.hold_from <= conflict.tick && conflict.tick < s.hold_to &&
+          map.index(s.cell) == conflict.cell)
+        end = std::min(end, s.hold_to);
+    }
+  }
+  return end == kForever ? conflict.tick : end - 1;
+}
+
+/// In a 1-pad conflict of two UAVs, the one that has landed on the cell (its destination,
+/// held for ever) while the other holds it at the conflict's tick; −1 when there is none or
+/// both have.
+int landed_agent(const FleetProblem& p, const std::vector<FleetPath>& paths,
+                 const PadConflict& conflict) {
+  if (conflict.agents.size() != 2 || p.pads[static_cast<std::size_t>(conflict.cell)] != 1)
+    return -1;
+  int landed = -1, count = 0;
+  for (int a : conflict.agents) {
+    const FleetPath& f = paths[static_cast<std::size_t>(a)];
+    const MacroMap& map = p.agents[static_cast<std::size_t>(a)].map;
+    if (map.index(map.destination()) != conflict.cell || f.stops.empty()) continue;
+    const FleetStop& last = f.stops.back();
+    if (last.hold_to == kForever && last.hold_from <= conflict.tick) {
+      landed = a;
+      ++count;
+    }
+  }
+  return count == 1 ? landed : -1;
+}
+
+/// Every overloaded (cell, instant a hold begins), as find_conflict reports the first: earliest
+/// first, then by cell.
+std::vector<PadConflict> all_conflicts(const FleetProblem& p, const std::vector<FleetPath>& paths) {
+  std::vector<PadConflict> out;
+  const auto by = holds_by_cell(p, paths);
+  for (std::size_t c = 0; c < by.size(); ++c) {
+    const auto& hs = by[c];
+    const int cap = p.pads[c];
+    if (static_cast<int>(hs.size()) <= cap) continue;
+    for (const Hold& h : hs) {
+      std::vector<int> at;
+      for (const Hold& o : hs)
+        if (o.from <= h.from && h.from < o.to) at.push_back(o.agent);
+      if (static_cast<int>(at.size()) <= cap) continue;
+      std::sort(at.begin(), at.end());
+      at.resize(static_cast<std::size_t>(cap) + 1);
+      out.push_back({true, static_cast<int>(c), h.from, at});
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const PadConflict& x, const PadConflict& y) {
+    return std::tie(x.tick, x.cell, x.agents) < std::tie(y.tick, y.cell, y.agents);
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const PadConflict& x, const PadConflict& y) {
+                          return x.tick == y.tick && x.cell == y.cell && x.agents == y.agents;
+                        }),
+            out.end());
+  return out;
 }
 
 void check_problem(const FleetProblem& p) {
@@ -490,16 +578,25 @@ FleetResult solve_fleet(const FleetProblem& p) {
     }
     res.lower_bound_ticks.push_back(f.arrival_tick);
   }
-  // 2. CBS: nodes hold one re-planned path and the constraint that caused it.
+  // 2. CBS: nodes hold one re-planned path and the constraint that caused it: the pad at one
+  // tick, the pad from a tick on for ever (a landed UAV's destination, below), or none (a
+  // bypass: the same constraints as the parent with a path of equal cost and fewer conflicts).
+  enum class Kind : std::uint8_t { tick, for_ever, bypass };
   struct Node {
     int parent;
     int agent;
+    Kind kind;
     PadConstraint constraint;
     FleetPath path;
     int cost;
+    int overloads;
   };
   std::vector<Node> nodes;
-  nodes.push_back({-1, -1, {}, {}, cost_of(p, ctx.free_paths)});
+  {
+    int overloads = 0;
+    (void)find_conflict(p, ctx.free_paths, &overloads);
+    nodes.push_back({-1, -1, Kind::bypass, {}, {}, cost_of(p, ctx.free_paths), overloads});
+  }
   auto paths_of = [&](int id) {
     std::vector<FleetPath> out = ctx.free_paths;
     std::vector<std::uint8_t> set(k, 0);
@@ -513,21 +610,24 @@ FleetResult solve_fleet(const FleetProblem& p) {
     }
     return out;
   };
-  auto constraints_of = [&](int id, int agent) {
+  auto constraints_of = [&](int id, int agent, std::vector<int>& full_from) {
     std::vector<PadConstraint> out;
+    full_from.clear();
     for (int n = id; n > 0; n = nodes[static_cast<std::size_t>(n)].parent) {
       const Node& nd = nodes[static_cast<std::size_t>(n)];
-      if (nd.agent == agent) out.push_back(nd.constraint);
+      if (nd.agent != agent) continue;
+      if (nd.kind == Kind::tick) out.push_back(nd.constraint);
+      if (nd.kind == Kind::for_ever) {
+        if (full_from.empty()) full_from.assign(p.pads.size(), kForever);
+        int& f = full_from[static_cast<std::size_t>(nd.constraint.cell)];
+        f = std::min(f, nd.constraint.tick);
+      }
     }
     return out;
   };
   using Entry = std::tuple<int, int, int>;  // cost, overloads, node: least first
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  {
-    int overloads = 0;
-    (void)find_conflict(p, ctx.free_paths, &overloads);
-    open.emplace(nodes[0].cost, overloads, 0);
-  }
+  open.emplace(nodes[0].cost, nodes[0].overloads, 0);
   int solution = -1;
   while (!open.empty()) {
     if (res.stats.cbs_nodes >= p.max_nodes) break;
@@ -535,24 +635,87 @@ FleetResult solve_fleet(const FleetProblem& p) {
     open.pop();
     ++res.stats.cbs_nodes;
     const std::vector<FleetPath> paths = paths_of(id);
-    const PadConflict conflict = find_conflict(p, paths, nullptr);
-    if (!conflict.found) {
+    const std::vector<PadConflict> conflicts = all_conflicts(p, paths);
+    if (conflicts.empty()) {
       solution = id;
       break;
     }
-    for (int a : conflict.agents) {
-      std::vector<PadConstraint> cons = constraints_of(id, a);
+    const int parent_cost = nodes[static_cast<std::size_t>(id)].cost;
+    const int parent_overloads = nodes[static_cast<std::size_t>(id)].overloads;
+    // The children of one conflict: per UAV of it, its path under one more constraint.
+    struct Child {
+      int agent;
+      Kind kind;
+      PadConstraint constraint;
+      FleetPath path;
+      int cost, overloads;
+    };
+    auto children_of = [&](PadConflict conflict, bool& all_dearer, int& bypass) {
+      conflict.tick = last_shared_tick(p, paths, conflict);
+      const int landed = landed_agent(p, paths, conflict);
       const PadConstraint added{conflict.cell, conflict.tick};
-      cons.push_back(added);
-      FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, {});
-      if (!f.feasible) continue;
-      std::vector<FleetPath> child = paths;
-      child[static_cast<std::size_t>(a)] = f;
-      int overloads = 0;
-      (void)find_conflict(p, child, &overloads);
-      nodes.push_back({id, a, added, std::move(f), cost_of(p, child)});
+      std::vector<Child> out;
+      std::vector<int> full_from;
+      all_dearer = true;
+      bypass = -1;
+      for (int a : conflict.agents) {
+        // With a landed UAV in a 1-pad conflict the other child forbids the pad for ever from
+        // the tick: if the landed UAV holds it then, it holds it for ever (target reasoning).
+        const Kind kind = landed >= 0 && a != landed ? Kind::for_ever : Kind::tick;
+        std::vector<PadConstraint> cons = constraints_of(id, a, full_from);
+        if (kind == Kind::tick) {
+          cons.push_back(added);
+        } else {
+          if (full_from.empty()) full_from.assign(p.pads.size(), kForever);
+          int& f = full_from[static_cast<std::size_t>(added.cell)];
+          f = std::min(f, added.tick);
+        }
+        FleetPath f = ctx.plan(static_cast<std::size_t>(a), cons, full_from);
+        if (!f.feasible) continue;  // an infeasible child is dearer than any
+        std::vector<FleetPath> child = paths;
+        child[static_cast<std::size_t>(a)] = f;
+        int overloads = 0;
+        (void)find_conflict(p, child, &overloads);
+        const int cost = cost_of(p, child);
+        all_dearer = all_dearer && cost > parent_cost;
+        out.push_back({a, kind, added, std::move(f), cost, overloads});
+        // Bypass (Boyarski et al., IJCAI 2015): a child path that costs nothing more and
+        // removes conflicts also satisfies the parent's constraints; take it, do not branch.
+        if (cost == parent_cost && overloads < parent_overloads) {
+          bypass = static_cast<int>(out.size()) - 1;
+          break;
+        }
+      }
+      return out;
+    };
+    // Conflict choice (Boyarski et al. 2015, ICBS): among the first kClassified conflicts, the
+    // first cardinal one (every child costs more: the parent's cost cannot be met); else the
+    // first one. Any conflict gives a complete split, so the choice keeps optimality.
+    constexpr std::size_t kClassified = 4;
+    std::vector<Child> chosen;
+    int bypass = -1;
+    for (std::size_t ci = 0; ci < std::min(conflicts.size(), kClassified); ++ci) {
+      bool cardinal = false;
+      std::vector<Child> kids = children_of(conflicts[ci], cardinal, bypass);
+      if (bypass >= 0) {
+        chosen = std::move(kids);
+        break;
+      }
+      if (ci == 0 || cardinal) chosen = std::move(kids);
+      if (cardinal) break;
+    }
+    if (bypass >= 0) {
+      Child& c = chosen[static_cast<std::size_t>(bypass)];
+      nodes.push_back({id, c.agent, Kind::bypass, {}, std::move(c.path), c.cost, c.overloads});
+      ++res.stats.bypasses;
       ++res.stats.cbs_generated;
-      open.emplace(nodes.back().cost, overloads, static_cast<int>(nodes.size()) - 1);
+      open.emplace(c.cost, c.overloads, static_cast<int>(nodes.size()) - 1);
+      continue;
+    }
+    for (Child& c : chosen) {
+      nodes.push_back({id, c.agent, c.kind, c.constraint, std::move(c.path), c.cost, c.overloads});
+      ++res.stats.cbs_generated;
+      open.emplace(c.cost, c.overloads, static_cast<int>(nodes.size()) - 1);
     }
   }
   res.stats.low_level_calls = ctx.low_level_calls;
