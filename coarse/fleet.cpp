@@ -268,7 +268,9 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
     FleetStop& st = out.stops.back();
     const auto [tp, sp] = chain[i - 1];
     const bool was_pad = sp >= m.n;
-    if (!was_pad && on_pad) {  // took the pad
+    if (!was_pad && on_pad) {  // took the pad (again, after a hover: keep the first hold)
+      if (st.hold_from >= 0 && st.hold_to > st.hold_from)
+        st.earlier_holds.emplace_back(st.hold_from, st.hold_to);
       st.hold_from = t;
       st.hold_to = t;
       if (battery_at(t, s) > battery_at(tp, sp) + kBatteryTol || m.r == 0) st.recharge = true;
@@ -287,7 +289,11 @@ FleetPath search(const AgentModel& m, const std::vector<PadConstraint>& constrai
   if (!out.stops.empty()) {
     out.stops.front().recharge = false;
     FleetStop& last = out.stops.back();
-    last.leave_tick = last.arrive_tick + last.hover_before;
+    // Landed at the found state's tick (the arrival plus its hovers; a pad held there before,
+    // while the pad was still forbidden later, stays an earlier hold).
+    if (last.hold_from >= 0 && last.hold_to > last.hold_from && chain.size() > 1)
+      last.earlier_holds.emplace_back(last.hold_from, last.hold_to);
+    last.leave_tick = chain.back().first;
     last.hold_from = last.leave_tick;  // landed: the destination pad for ever
     last.hold_to = kForever;
     out.arrival_tick = last.hold_from;
@@ -381,9 +387,9 @@ std::vector<std::vector<Hold>> holds_by_cell(const FleetProblem& p,
   for (std::size_t a = 0; a < paths.size(); ++a) {
     const MacroMap& map = p.agents[a].map;
     for (const FleetStop& s : paths[a].stops) {
-      if (s.hold_from < 0 || s.hold_to <= s.hold_from) continue;
-      by[static_cast<std::size_t>(map.index(s.cell))].push_back(
-          {s.hold_from, s.hold_to, static_cast<int>(a)});
+      for_each_hold(s, [&](int from, int to) {
+        by[static_cast<std::size_t>(map.index(s.cell))].push_back({from, to, static_cast<int>(a)});
+      });
     }
   }
   return by;
@@ -429,9 +435,10 @@ int last_shared_tick(const FleetProblem& p, const std::vector<FleetPath>& paths,
     const FleetPath& f = paths[static_cast<std::size_t>(a)];
     const MacroMap& map = p.agents[static_cast<std::size_t>(a)].map;
     for (const FleetStop& s : f.stops) {
-      if (s.hold_from >= 0 && s.hold_from <= conflict.tick && conflict.tick < s.hold_to &&
-          map.index(s.cell) == conflict.cell)
-        end = std::min(end, s.hold_to);
+      if (map.index(s.cell) != conflict.cell) continue;
+      for_each_hold(s, [&](int from, int to) {
+        if (from <= conflict.tick && conflict.tick < to) end = std::min(end, to);
+      });
     }
   }
   return end == kForever ? conflict.tick : end - 1;

@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coarse/macro_map.hpp"
@@ -87,8 +88,20 @@ struct FleetStop {
   int hover_before{0};   ///< ticks hovered at the cell before taking its pad (or leaving)
   int hover_after{0};    ///< ticks hovered after leaving its pad, before flying on
   bool recharge{false};  ///< the battery was refilled here
+  /// Holds [from, to) at this cell before [hold_from, hold_to), in time order: the UAV left the
+  /// pad to hover (dodging a tick another UAV holds) and took it again.
+  std::vector<std::pair<int, int>> earlier_holds;
 };
 inline constexpr int kForever = std::numeric_limits<int>::max();
+
+/// Calls f(from, to) for every non-empty pad hold of a stop, earliest first.
+template <class F>
+void for_each_hold(const FleetStop& s, F&& f) {
+  for (const auto& [from, to] : s.earlier_holds) {
+    if (to > from) f(from, to);
+  }
+  if (s.hold_from >= 0 && s.hold_to > s.hold_from) f(s.hold_from, s.hold_to);
+}
 
 /// One UAV's answer.
 struct FleetPath {

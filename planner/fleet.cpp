@@ -683,10 +683,10 @@ class FleetPlanning {
       for (const auto& s : p.stops) {
         f.summary.min_battery = std::min(f.summary.min_battery, s.battery);
         f.summary.recharges += (s.recharge && &s != &p.stops.back()) ? 1 : 0;
-        if (s.hold_from >= 0 && s.hold_to > s.hold_from) {
-          holds[i].push_back({to_geometry(s.cell), s.hold_from * tick,
-                              s.hold_to == coarse::kForever ? kInf : s.hold_to * tick, i});
-        }
+        coarse::for_each_hold(s, [&](int from, int to) {
+          holds[i].push_back(
+              {to_geometry(s.cell), from * tick, to == coarse::kForever ? kInf : to * tick, i});
+        });
       }
     }
     for (auto& f : res_.plan.fleet) {

@@ -378,6 +378,37 @@ TEST(CoarseFleet, CorridorWithOneStationAgainstBruteForce) {
   EXPECT_EQ(brute_force(p), 22);
 }
 
+TEST(CoarseFleet, AHoverBetweenTwoHoldsKeepsBothHolds) {
+  // A may not wait on its start pad (forbidden at ticks 0–5), so it reaches the station (0,3) at
+  // tick 3 with a quarter battery; that pad is forbidden at tick 4. Fullest way on: take the
+  // pad at 3, leave it at 4 to hover a tick (an eighth), take it again at 5 and recharge over
+  // 5 and 6 (2 ticks), then 3 moves: arrival 10. Hovering from 3 to 5 reaches the same tick
+  // with an empty battery. Both holds, [3, 4) and [5, 7), must be in the path (the second once
+  // replaced the first, so conflict detection missed the first).
+  const FleetProblem p = two_on_a_corridor();
+  std::vector<PadConstraint> forbid{{3, 4}};
+  for (int t = 0; t < 6; ++t) forbid.push_back({0, t});
+  const FleetPath f = plan_fleet_agent(p, 0, forbid);
+  ASSERT_TRUE(f.feasible) << f.reason;
+  EXPECT_EQ(f.arrival_tick, 10);
+  std::vector<std::pair<int, int>> holds;
+  for (const FleetStop& s : f.stops)
+    if (s.cell == Cell{0, 3}) for_each_hold(s, [&](int a, int b) { holds.emplace_back(a, b); });
+  EXPECT_EQ(holds, (std::vector<std::pair<int, int>>{{3, 4}, {5, 7}}));
+  // B alone at the pad at tick 3 now overloads it.
+  FleetPath b;
+  b.feasible = true;
+  FleetStop bs;
+  bs.cell = {0, 3};
+  bs.hold_from = 3;
+  bs.hold_to = 4;
+  b.stops = {bs};
+  const PadConflict c = first_pad_conflict(p, {f, b});
+  ASSERT_TRUE(c.found);
+  EXPECT_EQ(c.cell, 3);
+  EXPECT_EQ(c.tick, 3);
+}
+
 TEST(CoarseFleet, ALongOverlapIsResolvedByOneBranching) {
   // Recharges of 6 ticks at the one pad of (0,3): A holds it [3, 9) and B, alone, [4, 10).
   // B after A (B waits 5 ticks on its start pad) is optimal: 12 + 19 = 31. CBS branches on the
