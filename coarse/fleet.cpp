@@ -395,10 +395,11 @@ std::vector<std::vector<Hold>> holds_by_cell(const FleetProblem& p,
   return by;
 }
 
-/// First overloaded instant and the number of overloaded (cell, instant) pairs.
-PadConflict find_conflict(const FleetProblem& p, const std::vector<FleetPath>& paths, int* count) {
-  PadConflict best;
-  int n = 0;
+/// Every overloaded (cell, instant a hold begins), in scan order, one per hold that begins
+/// there: pads + 1 of the UAVs holding the cell then (lowest indices).
+std::vector<PadConflict> overloaded_instants(const FleetProblem& p,
+                                             const std::vector<FleetPath>& paths) {
+  std::vector<PadConflict> out;
   const auto by = holds_by_cell(p, paths);
   for (std::size_t c = 0; c < by.size(); ++c) {
     const auto& hs = by[c];
@@ -409,16 +410,24 @@ PadConflict find_conflict(const FleetProblem& p, const std::vector<FleetPath>& p
       for (const Hold& o : hs)
         if (o.from <= h.from && h.from < o.to) at.push_back(o.agent);
       if (static_cast<int>(at.size()) <= cap) continue;
-      ++n;
-      if (!best.found || h.from < best.tick ||
-          (h.from == best.tick && static_cast<int>(c) < best.cell)) {
-        std::sort(at.begin(), at.end());
-        at.resize(static_cast<std::size_t>(cap) + 1);
-        best = {true, static_cast<int>(c), h.from, at};
-      }
+      std::sort(at.begin(), at.end());
+      at.resize(static_cast<std::size_t>(cap) + 1);
+      out.push_back({true, static_cast<int>(c), h.from, std::move(at)});
     }
   }
-  if (count != nullptr) *count = n;
+  return out;
+}
+
+/// First overloaded instant (earliest, then lowest cell) and the number of overloaded
+/// (cell, instant) pairs, one per hold beginning there.
+PadConflict find_conflict(const FleetProblem& p, const std::vector<FleetPath>& paths, int* count) {
+  std::vector<PadConflict> all = overloaded_instants(p, paths);
+  if (count != nullptr) *count = static_cast<int>(all.size());
+  PadConflict best;
+  for (PadConflict& c : all) {
+    if (!best.found || c.tick < best.tick || (c.tick == best.tick && c.cell < best.cell))
+      best = std::move(c);
+  }
   return best;
 }
 
@@ -468,22 +477,7 @@ int landed_agent(const FleetProblem& p, const std::vector<FleetPath>& paths,
 /// Every overloaded (cell, instant a hold begins), as find_conflict reports the first: earliest
 /// first, then by cell.
 std::vector<PadConflict> all_conflicts(const FleetProblem& p, const std::vector<FleetPath>& paths) {
-  std::vector<PadConflict> out;
-  const auto by = holds_by_cell(p, paths);
-  for (std::size_t c = 0; c < by.size(); ++c) {
-    const auto& hs = by[c];
-    const int cap = p.pads[c];
-    if (static_cast<int>(hs.size()) <= cap) continue;
-    for (const Hold& h : hs) {
-      std::vector<int> at;
-      for (const Hold& o : hs)
-        if (o.from <= h.from && h.from < o.to) at.push_back(o.agent);
-      if (static_cast<int>(at.size()) <= cap) continue;
-      std::sort(at.begin(), at.end());
-      at.resize(static_cast<std::size_t>(cap) + 1);
-      out.push_back({true, static_cast<int>(c), h.from, at});
-    }
-  }
+  std::vector<PadConflict> out = overloaded_instants(p, paths);
   std::sort(out.begin(), out.end(), [](const PadConflict& x, const PadConflict& y) {
     return std::tie(x.tick, x.cell, x.agents) < std::tie(y.tick, y.cell, y.agents);
   });
