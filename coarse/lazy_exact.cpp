@@ -302,7 +302,9 @@ class RangeSearch {
     e_[at(x)] = 0.0;
     heap.push({0.0, x});
     while (!heap.empty()) {
-      const auto [eu, u] = heap.top();
+      // Plain variables, not a structured binding: lambdas below capture them (clang 14).
+      const double eu = heap.top().first;
+      const int u = heap.top().second;
       heap.pop();
       if (in_[at(u)] == gen_ || eu > e_[at(u)]) continue;
       in_[at(u)] = gen_;
@@ -321,7 +323,8 @@ class RangeSearch {
     t_[at(x)] = 0.0;
     heap.push({0.0, x});
     while (!heap.empty()) {
-      const auto [tu, u] = heap.top();
+      const double tu = heap.top().first;
+      const int u = heap.top().second;
       heap.pop();
       if (tu > t_[at(u)]) continue;
       visit(u, tu);
@@ -380,7 +383,8 @@ std::vector<double> battery_time_to_destination_s(const MacroMap& map) {
   big_h[static_cast<std::size_t>(dest)] = 0.0;
   heap.push({0.0, dest});
   while (!heap.empty()) {
-    const auto [hx, x] = heap.top();
+    const double hx = heap.top().first;  // not a binding: the lambda below captures it
+    const int x = heap.top().second;
     heap.pop();
     if (done[static_cast<std::size_t>(x)] != 0) continue;
     done[static_cast<std::size_t>(x)] = 1;
