@@ -75,16 +75,20 @@ class Reader : public util::JsonReader {
   }
 };
 
-RouteStep read_route_step(const Reader& r, const json& j, const std::string& p) {
-  r.object(j, p);
-  RouteStep s;
+// The member "cell" of object j at p: a macro cell [row, col].
+geometry::MacroCell read_cell(const Reader& r, const json& j, const std::string& p) {
   const std::string pc = child(p, "cell");
   const json& cell = r.require(j, p, "cell");
   if (!cell.is_array() || cell.size() != 2) {
     r.fail(pc, "expected a macro cell [row, col], got " + describe(cell));
   }
-  s.cell.row = r.int32(cell[0], child(pc, 0));
-  s.cell.col = r.int32(cell[1], child(pc, 1));
+  return {r.int32(cell[0], child(pc, 0)), r.int32(cell[1], child(pc, 1))};
+}
+
+RouteStep read_route_step(const Reader& r, const json& j, const std::string& p) {
+  r.object(j, p);
+  RouteStep s;
+  s.cell = read_cell(r, j, p);
   s.battery = r.number(r.require(j, p, "battery"), child(p, "battery"));
   if (const json* v = r.find(j, "recharge")) s.recharge = r.boolean(*v, child(p, "recharge"));
   return s;
@@ -176,13 +180,7 @@ FleetMember read_member(const Reader& r, const json& j, const std::string& p, Pl
 PadHold read_pad_hold(const Reader& r, const json& j, const std::string& p) {
   r.object(j, p);
   PadHold h;
-  const std::string pc = child(p, "cell");
-  const json& cell = r.require(j, p, "cell");
-  if (!cell.is_array() || cell.size() != 2) {
-    r.fail(pc, "expected a macro cell [row, col], got " + describe(cell));
-  }
-  h.cell.row = r.int32(cell[0], child(pc, 0));
-  h.cell.col = r.int32(cell[1], child(pc, 1));
+  h.cell = read_cell(r, j, p);
   h.pad = static_cast<int>(
       r.integer(r.require(j, p, "pad"), child(p, "pad"), 0, std::numeric_limits<int>::max()));
   h.uav = r.string(r.require(j, p, "uav"), child(p, "uav"));

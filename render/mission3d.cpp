@@ -387,16 +387,22 @@ Scene build_scene(const mission::Mission& m, const Ends& ends, std::span<const S
   return scene;
 }
 
+// A filled disc of radius r with the markers' dark outline.
+void outlined_disc(const Canvas& c, const Eigen::Vector3d& px, double r, const Color& fill) {
+  cairo_t* cr = c.cr();
+  cairo_new_path(cr);
+  cairo_arc(cr, px.x(), px.y(), r, 0, 2 * M_PI);
+  c.set_color(fill);
+  cairo_fill_preserve(cr);
+  c.set_color({0.05, 0.05, 0.05, 1});
+  cairo_set_line_width(cr, std::max(1.0, r / 5));
+  cairo_stroke(cr);
+}
+
 void marker(const Canvas& c, const Eigen::Vector3d& px, double r, int kind) {
   cairo_t* cr = c.cr();
   if (kind == 0) {  // recharge: green disc with a white plus
-    cairo_new_path(cr);
-    cairo_arc(cr, px.x(), px.y(), r, 0, 2 * M_PI);
-    c.set_color({0.18, 0.65, 0.25, 1});
-    cairo_fill_preserve(cr);
-    c.set_color({0.05, 0.05, 0.05, 1});
-    cairo_set_line_width(cr, std::max(1.0, r / 5));
-    cairo_stroke(cr);
+    outlined_disc(c, px, r, {0.18, 0.65, 0.25, 1});
     c.set_color({1, 1, 1, 1});
     cairo_set_line_width(cr, std::max(1.5, r / 3));
     cairo_move_to(cr, px.x() - 0.55 * r, px.y());
@@ -407,13 +413,7 @@ void marker(const Canvas& c, const Eigen::Vector3d& px, double r, int kind) {
     return;
   }
   if (kind == 3) {  // wait (fleets): white disc with a dark pause sign
-    cairo_new_path(cr);
-    cairo_arc(cr, px.x(), px.y(), r, 0, 2 * M_PI);
-    c.set_color({1, 1, 1, 1});
-    cairo_fill_preserve(cr);
-    c.set_color({0.05, 0.05, 0.05, 1});
-    cairo_set_line_width(cr, std::max(1.0, r / 5));
-    cairo_stroke(cr);
+    outlined_disc(c, px, r, {1, 1, 1, 1});
     cairo_set_line_width(cr, std::max(1.5, r / 3.5));
     for (double dx : {-0.3 * r, 0.3 * r}) {
       cairo_move_to(cr, px.x() + dx, px.y() - 0.5 * r);
